@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.25)
+project(tessera VERSION 0.1.0 LANGUAGES CXX)
+
+# Conventions every target shares. Determinism rule: no FMA contraction and no
+# fast-math anywhere, so the same inputs give the same bits at every lane width.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TESSERA_WERROR "Treat warnings as errors" OFF)
+option(TESSERA_BUILD_TESTS "Build the test suite" ON)
+option(TESSERA_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+set(TESSERA_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
+
+add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra -Wpedantic -Wno-psabi)
+if(TESSERA_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(TESSERA_SANITIZE)
+  add_compile_options(-fsanitize=${TESSERA_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${TESSERA_SANITIZE})
+endif()
+
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+# The library: every .cpp under src/ except tests, benchmarks and the tools.
+file(GLOB_RECURSE TESSERA_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+list(FILTER TESSERA_SOURCES EXCLUDE REGEX "_test\\.cpp$|_bench\\.cpp$|/src/tools/")
+add_library(tessera STATIC ${TESSERA_SOURCES})
+target_include_directories(tessera PUBLIC include PRIVATE src)
+target_link_libraries(tessera PUBLIC PNG::PNG Threads::Threads)
+
+# The command-line tool.
+file(GLOB TESSERA_TOOL_SOURCES CONFIGURE_DEPENDS src/tools/tessera/*.cpp)
+list(FILTER TESSERA_TOOL_SOURCES EXCLUDE REGEX "_test\\.cpp$")
+add_executable(tessera_cli ${TESSERA_TOOL_SOURCES})
+set_target_properties(tessera_cli PROPERTIES OUTPUT_NAME tessera)
+target_include_directories(tessera_cli PRIVATE src)
+target_link_libraries(tessera_cli PRIVATE tessera CLI11::CLI11)
+
+if(TESSERA_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB_RECURSE TESSERA_TEST_SOURCES CONFIGURE_DEPENDS src/*_test.cpp tests/*_test.cpp)
+  add_executable(tessera_tests ${TESSERA_TEST_SOURCES})
+  target_include_directories(tessera_tests PRIVATE src tests)
+  target_link_libraries(tessera_tests PRIVATE tessera GTest::gtest GTest::gtest_main)
+  target_compile_definitions(tessera_tests PRIVATE
+    TESSERA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    TESSERA_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
+    TESSERA_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+    TESSERA_CLI_PATH="$<TARGET_FILE:tessera_cli>")
+  add_dependencies(tessera_tests tessera_cli)
+  include(GoogleTest)
+  gtest_discover_tests(tessera_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
+
+if(TESSERA_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  file(GLOB_RECURSE TESSERA_BENCH_SOURCES CONFIGURE_DEPENDS src/*_bench.cpp)
+  if(benchmark_FOUND AND TESSERA_BENCH_SOURCES)
+    add_executable(tessera_microbench ${TESSERA_BENCH_SOURCES})
+    target_include_directories(tessera_microbench PRIVATE src)
+    target_link_libraries(tessera_microbench PRIVATE tessera benchmark::benchmark benchmark::benchmark_main)
+  endif()
+endif()

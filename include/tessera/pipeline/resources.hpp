@@ -1,0 +1,140 @@
+// Resources: buffers of vertex and index data, and render targets.
+//
+// Targets are stored row by row with row 0 at the top of the image ("image
+// space": x right, y down). The OpenGL convention's window origin is the
+// bottom-left corner; the renderer maps window y to image rows, so an image
+// read back from a target is always top row first, as PNG files are.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <span>
+#include <type_traits>
+#include <vector>
+
+#include <tessera/core/limits.hpp>
+#include <tessera/math/vec.hpp>
+#include <tessera/pipeline/formats.hpp>
+
+namespace tessera {
+
+// A block of bytes the application fills: vertex attributes or indices.
+class Buffer {
+ public:
+  Buffer() = default;
+  explicit Buffer(std::vector<std::byte> bytes) : bytes_(std::move(bytes)) {}
+  // A copy of the elements of `data` (any trivially copyable type).
+  template <class T> static Buffer fromSpan(std::span<const T> data) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    std::vector<std::byte> bytes(data.size_bytes());
+    if (!bytes.empty()) std::memcpy(bytes.data(), data.data(), data.size_bytes());
+    return Buffer(std::move(bytes));
+  }
+  template <class T> static Buffer from(const std::vector<T>& data) { return fromSpan(std::span<const T>(data)); }
+
+  std::span<const std::byte> bytes() const { return bytes_; }
+  std::span<std::byte> bytes() { return bytes_; }
+  size_t size() const { return bytes_.size(); }
+
+ private:
+  std::vector<std::byte> bytes_;
+};
+
+enum class VertexRate : uint8_t { PerVertex, PerInstance };
+
+struct VertexBinding {
+  uint32_t stride = 0;  // bytes between consecutive elements; 0 = every element reads the same bytes
+  VertexRate rate = VertexRate::PerVertex;
+  uint32_t divisor = 1;  // PerInstance: advance every `divisor` instances (>= 1)
+};
+
+struct VertexAttribute {
+  uint32_t location = 0;  // index into VertexInput::attributes of the vertex shader
+  uint32_t binding = 0;   // which VertexBinding / buffer it reads
+  VertexFormat format = VertexFormat::Float4;
+  uint32_t offset = 0;  // bytes from the start of the element
+};
+
+// Where a draw's vertices come from: the layout and the buffers it reads.
+struct VertexInputs {
+  std::vector<VertexBinding> bindings;      // bindings[i] describes buffers[i]
+  std::vector<const Buffer*> buffers;       // one per binding, non-null
+  std::vector<VertexAttribute> attributes;  // at most kMaxVertexAttributes, distinct locations
+  const Buffer* indexBuffer = nullptr;      // required for indexed draws
+  IndexType indexType = IndexType::UInt32;
+  uint64_t indexOffset = 0;  // bytes into indexBuffer where index 0 is
+};
+
+// A colour render target.
+class ColorTarget {
+ public:
+  // Throws Error(InvalidArgument / LimitExceeded) unless 1 <= width, height <= kMaxTargetSize.
+  ColorTarget(int width, int height, ColorFormat format = ColorFormat::RGBA8_UNorm);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  ColorFormat format() const { return format_; }
+  uint32_t bytesPerPixel() const { return colorFormatSize(format_); }
+  size_t rowPitch() const { return size_t(width_) * bytesPerPixel(); }
+
+  std::byte* pixel(int x, int y) { return data_.data() + size_t(y) * rowPitch() + size_t(x) * bytesPerPixel(); }
+  const std::byte* pixel(int x, int y) const {
+    return data_.data() + size_t(y) * rowPitch() + size_t(x) * bytesPerPixel();
+  }
+  std::span<const std::byte> bytes() const { return data_; }
+
+  // The pixel at (x, y) of image space as floats (what blending reads).
+  Vec4f read(int x, int y) const;
+  // Stores `c` at (x, y), converting to the format (clamp and round for UNorm).
+  void write(int x, int y, Vec4f c);
+  void clear(Vec4f c);
+
+  // The whole image as 8-bit RGBA, top row first (float formats clamped and rounded).
+  std::vector<uint8_t> toRGBA8() const;
+
+ private:
+  int width_, height_;
+  ColorFormat format_;
+  std::vector<std::byte> data_;
+};
+
+// A depth/stencil target. Depth is kept as 32-bit words (the format's fixed-point
+// value, or the float's bits); stencil, where the format has it, in a separate
+// 8-bit plane.
+class DepthStencilTarget {
+ public:
+  DepthStencilTarget(int width, int height, DepthFormat format = DepthFormat::D32_Float);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  DepthFormat format() const { return format_; }
+
+  // Depth at (x, y) as a float in [0, 1].
+  float depth(int x, int y) const;
+  uint8_t stencil(int x, int y) const;
+  uint32_t* depthRow(int y) { return depth_.data() + size_t(y) * size_t(width_); }
+  uint8_t* stencilRow(int y) { return stencil_.empty() ? nullptr : stencil_.data() + size_t(y) * size_t(width_); }
+
+  void clear(float depth, uint8_t stencil = 0);
+  void clearDepth(float depth);
+  void clearStencil(uint8_t stencil);
+
+  // The stored word for window depth z in [0, 1] (quantised for fixed point).
+  uint32_t encodeDepth(float z) const;
+  float decodeDepth(uint32_t stored) const;
+
+ private:
+  int width_, height_;
+  DepthFormat format_;
+  std::vector<uint32_t> depth_;
+  std::vector<uint8_t> stencil_;
+};
+
+// What a draw renders into. All attachments must have the same size.
+struct Framebuffer {
+  std::vector<ColorTarget*> colors;  // at most kMaxColorTargets; entries may be null (unbound)
+  DepthStencilTarget* depthStencil = nullptr;
+};
+
+}  // namespace tessera

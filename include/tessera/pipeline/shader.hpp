@@ -1,0 +1,140 @@
+// Shaders: plain C++ function objects, templates over a lane type.
+//
+// A vertex shader is a type with
+//     static constexpr int kVaryingCount = N;                // floats it passes on, <= kMaxVaryings
+//     template <class F> void operator()(const VertexInput<F>&, VertexOutput<F>&) const;
+// and optionally `static constexpr std::array<Interpolation, N> kInterpolation`.
+// A fragment shader is a type with
+//     template <class F> void operator()(const FragmentInput<F>&, FragmentOutput<F>&) const;
+// and optionally `kColorOutputs` (default 1), `kMayDiscard` and `kWritesDepth`
+// (default false; a shader that discards or writes depth must say so, since
+// that moves the depth test after shading).
+//
+// F is simd::Float<N>: the pipeline runs each shader on N invocations at once,
+// with lanes that are inactive (outside the primitive, or 2x2-quad helpers)
+// computed and ignored. Uniforms are the shader object's own members.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <type_traits>
+
+#include <tessera/core/limits.hpp>
+#include <tessera/math/vec.hpp>
+#include <tessera/pipeline/state.hpp>
+#include <tessera/simd/lanes.hpp>
+
+namespace tessera {
+
+enum class Interpolation : uint8_t {
+  Smooth,         // perspective-correct (the default)
+  NoPerspective,  // linear in window space
+  Flat,           // the provoking vertex's value
+};
+
+template <class F> struct VertexInput {
+  std::array<Vec4<F>, kMaxVertexAttributes> attributes;  // by location; unbound ones are (0, 0, 0, 1)
+  simd::IntOf<F> vertexIndex;                            // index after baseVertex is added
+  simd::IntOf<F> instanceIndex;
+};
+
+template <class F> struct VertexOutput {
+  Vec4<F> position;  // clip space
+  std::array<F, kMaxVaryings> varyings{};
+  std::array<F, kMaxClipDistances> clipDistances{};  // read where RasterState::clipDistanceMask says
+  F pointSize = F(1.0f);                              // read when RasterState::programPointSize
+};
+
+template <class F> struct FragmentInput {
+  std::array<F, kMaxVaryings> varyings;
+  // Window coordinates of the pixel centre in the draw's convention (OpenGL:
+  // y up from the bottom), z the window depth, w = 1 / clip w.
+  Vec4<F> fragCoord;
+  Vec2<F> pointCoord;  // points: (0, 0) top-left .. (1, 1) bottom-right of the point
+  bool frontFacing = true;
+  uint32_t primitiveId = 0;
+  Convention convention = Convention::OpenGL;
+
+  // Screen-space derivatives from the 2x2 quad (coarse: one value per quad),
+  // in the convention's window axes.
+  F dFdx(F v) const { return simd::ddx(v); }
+  F dFdy(F v) const {
+    const F d = simd::ddyImage(v);
+    return convention == Convention::OpenGL ? -d : d;
+  }
+};
+
+template <class F> struct FragmentOutput {
+  std::array<Vec4<F>, kMaxColorTargets> colors{};
+  F depth;                         // window depth, read when the shader declares kWritesDepth
+  simd::MaskOf<F> discarded{};     // lanes the shader killed
+  void discard(simd::MaskOf<F> where) { discarded = discarded | where; }
+};
+
+// ---- type-erased shader pairs ------------------------------------------------
+// The pipeline calls shaders through a table of function pointers, one entry per
+// lane width it runs; each entry is the shader template instantiated for that
+// width, so the shader body is inlined into a loop over the batch.
+using VertexLanes = Float<1>;    // the reference path shades one vertex at a time
+using FragmentLanes = Float<4>;  // and one 2x2 quad at a time
+
+struct ShaderTable {
+  void (*vertex)(const void* shader, const VertexInput<VertexLanes>& in, VertexOutput<VertexLanes>& out);
+  void (*fragment)(const void* shader, const FragmentInput<FragmentLanes>& in,
+                   FragmentOutput<FragmentLanes>& out);
+  int varyingCount;
+  std::array<Interpolation, kMaxVaryings> interpolation;
+  int colorOutputs;
+  bool mayDiscard;
+  bool writesDepth;
+};
+
+namespace detail {
+template <class VS> constexpr std::array<Interpolation, kMaxVaryings> interpolationOf() {
+  std::array<Interpolation, kMaxVaryings> r{};
+  if constexpr (requires { VS::kInterpolation; }) {
+    for (size_t i = 0; i < VS::kInterpolation.size(); ++i) r[i] = VS::kInterpolation[i];
+  }
+  return r;
+}
+template <class FS> constexpr int colorOutputsOf() {
+  if constexpr (requires { FS::kColorOutputs; }) return FS::kColorOutputs;
+  return 1;
+}
+template <class FS> constexpr bool mayDiscardOf() {
+  if constexpr (requires { FS::kMayDiscard; }) return FS::kMayDiscard;
+  return false;
+}
+template <class FS> constexpr bool writesDepthOf() {
+  if constexpr (requires { FS::kWritesDepth; }) return FS::kWritesDepth;
+  return false;
+}
+
+template <class VS, class FS> struct ShaderTableFor {
+  static_assert(VS::kVaryingCount >= 0 && VS::kVaryingCount <= kMaxVaryings, "too many varyings");
+  static_assert(colorOutputsOf<FS>() >= 0 && colorOutputsOf<FS>() <= kMaxColorTargets, "too many colour outputs");
+  static void vertex(const void* s, const VertexInput<VertexLanes>& in, VertexOutput<VertexLanes>& out) {
+    (*static_cast<const VS*>(s))(in, out);
+  }
+  static void fragment(const void* s, const FragmentInput<FragmentLanes>& in, FragmentOutput<FragmentLanes>& out) {
+    (*static_cast<const FS*>(s))(in, out);
+  }
+  static constexpr ShaderTable kTable{&vertex,          &fragment,          VS::kVaryingCount,
+                                      interpolationOf<VS>(), colorOutputsOf<FS>(), mayDiscardOf<FS>(),
+                                      writesDepthOf<FS>()};
+};
+}  // namespace detail
+
+// A vertex and a fragment shader bound for a draw. Non-owning: the shader
+// objects must outlive the draw call.
+struct ShaderSet {
+  const ShaderTable* table = nullptr;
+  const void* vertexShader = nullptr;
+  const void* fragmentShader = nullptr;
+};
+
+template <class VS, class FS> ShaderSet bindShaders(const VS& vs, const FS& fs) {
+  return ShaderSet{&detail::ShaderTableFor<VS, FS>::kTable, &vs, &fs};
+}
+
+}  // namespace tessera

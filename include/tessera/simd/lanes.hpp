@@ -1,0 +1,286 @@
+// SIMD lane types: the one shader model of every stage.
+//
+// A shader is a template over a float lane type F. The reference path runs it
+// with F = Float<1> (vertices) and F = Float<4> (one 2x2 fragment quad); the
+// fast path runs the same source with 8 or 16 lanes. Every operation here is
+// element-wise IEEE-754 single precision (add, sub, mul, div and sqrt are
+// correctly rounded; min/max/select are defined by comparisons), so a lane
+// computes the same bits whatever the width. The project builds with
+// -ffp-contract=off: a*b+c is never fused behind the programmer's back.
+//
+// The storage is a GCC/Clang vector extension; the compiler lowers it to
+// SSE/AVX/AVX-512 registers where the target has them, and to scalar code
+// where it does not, without changing results.
+//
+// Quad layout (fragment shading): lanes 4k..4k+3 hold one 2x2 pixel quad as
+// (x, y) = (0, 0), (1, 0), (0, 1), (1, 1) in image space (y down).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+namespace tessera::simd {
+
+template <int N> struct Int;
+template <int N> struct Mask;
+
+namespace detail {
+// Vector-extension types need a concrete size, so each width is spelled out.
+template <class T, int N> struct VectorType;
+#define TESSERA_VECTOR_TYPE(T, N) \
+  template <> struct VectorType<T, N> { typedef T type __attribute__((vector_size(N * sizeof(T)))); };
+TESSERA_VECTOR_TYPE(float, 1)
+TESSERA_VECTOR_TYPE(float, 4)
+TESSERA_VECTOR_TYPE(float, 8)
+TESSERA_VECTOR_TYPE(float, 16)
+TESSERA_VECTOR_TYPE(int32_t, 1)
+TESSERA_VECTOR_TYPE(int32_t, 4)
+TESSERA_VECTOR_TYPE(int32_t, 8)
+TESSERA_VECTOR_TYPE(int32_t, 16)
+#undef TESSERA_VECTOR_TYPE
+template <class T, int N> using VectorOf = typename VectorType<T, N>::type;
+}  // namespace detail
+
+// N lanes of float.
+template <int N> struct Float {
+  static_assert(N == 1 || N == 4 || N == 8 || N == 16, "supported lane counts: 1, 4, 8, 16");
+  using Vec = detail::VectorOf<float, N>;
+  using MaskType = Mask<N>;
+  using IntType = Int<N>;
+  static constexpr int kLanes = N;
+
+  Vec v;
+
+  Float() : v(Vec{}) {}
+  Float(float s) : v(Vec{} + s) {}  // NOLINT: broadcasting a scalar is the common case
+  static Float fromVector(Vec x) {
+    Float f;
+    f.v = x;
+    return f;
+  }
+  static Float load(const float* p) {
+    Float f;
+    std::memcpy(&f.v, p, sizeof(Vec));
+    return f;
+  }
+  void store(float* p) const { std::memcpy(p, &v, sizeof(Vec)); }
+
+  float operator[](int i) const { return v[i]; }
+  void set(int i, float x) { v[i] = x; }
+
+  friend Float operator+(Float a, Float b) { return fromVector(a.v + b.v); }
+  friend Float operator-(Float a, Float b) { return fromVector(a.v - b.v); }
+  friend Float operator*(Float a, Float b) { return fromVector(a.v * b.v); }
+  friend Float operator/(Float a, Float b) { return fromVector(a.v / b.v); }
+  friend Float operator-(Float a) { return fromVector(-a.v); }
+  Float& operator+=(Float b) { return *this = *this + b; }
+  Float& operator-=(Float b) { return *this = *this - b; }
+  Float& operator*=(Float b) { return *this = *this * b; }
+  Float& operator/=(Float b) { return *this = *this / b; }
+
+  friend Mask<N> operator<(Float a, Float b) { return Mask<N>::fromVector(a.v < b.v); }
+  friend Mask<N> operator<=(Float a, Float b) { return Mask<N>::fromVector(a.v <= b.v); }
+  friend Mask<N> operator>(Float a, Float b) { return Mask<N>::fromVector(a.v > b.v); }
+  friend Mask<N> operator>=(Float a, Float b) { return Mask<N>::fromVector(a.v >= b.v); }
+  friend Mask<N> operator==(Float a, Float b) { return Mask<N>::fromVector(a.v == b.v); }
+  friend Mask<N> operator!=(Float a, Float b) { return Mask<N>::fromVector(a.v != b.v); }
+};
+
+// N lanes of int32 (two's complement, wrapping arithmetic is not relied on).
+template <int N> struct Int {
+  using Vec = detail::VectorOf<int32_t, N>;
+  static constexpr int kLanes = N;
+  Vec v;
+
+  Int() : v(Vec{}) {}
+  Int(int32_t s) : v(Vec{} + s) {}  // NOLINT
+  static Int fromVector(Vec x) {
+    Int r;
+    r.v = x;
+    return r;
+  }
+  int32_t operator[](int i) const { return v[i]; }
+  void set(int i, int32_t x) { v[i] = x; }
+
+  friend Int operator+(Int a, Int b) { return fromVector(a.v + b.v); }
+  friend Int operator-(Int a, Int b) { return fromVector(a.v - b.v); }
+  friend Int operator*(Int a, Int b) { return fromVector(a.v * b.v); }
+  friend Int operator&(Int a, Int b) { return fromVector(a.v & b.v); }
+  friend Int operator|(Int a, Int b) { return fromVector(a.v | b.v); }
+  friend Int operator^(Int a, Int b) { return fromVector(a.v ^ b.v); }
+  friend Int operator<<(Int a, int s) { return fromVector(a.v << s); }
+  friend Int operator>>(Int a, int s) { return fromVector(a.v >> s); }
+  friend Mask<N> operator<(Int a, Int b) { return Mask<N>::fromVector(a.v < b.v); }
+  friend Mask<N> operator>(Int a, Int b) { return Mask<N>::fromVector(a.v > b.v); }
+  friend Mask<N> operator==(Int a, Int b) { return Mask<N>::fromVector(a.v == b.v); }
+};
+
+// N lanes of boolean, each lane all ones (true) or all zeros (false).
+template <int N> struct Mask {
+  using Vec = detail::VectorOf<int32_t, N>;
+  static constexpr int kLanes = N;
+  Vec v;
+
+  Mask() : v(Vec{}) {}
+  Mask(bool b) : v(Vec{} + (b ? -1 : 0)) {}  // NOLINT
+  static Mask fromVector(Vec x) {
+    Mask m;
+    m.v = x;
+    return m;
+  }
+  // Lane i set when bit i of `bits` is set.
+  static Mask fromBits(uint32_t bits) {
+    Mask m;
+    for (int i = 0; i < N; ++i) m.v[i] = ((bits >> i) & 1u) ? -1 : 0;
+    return m;
+  }
+  bool operator[](int i) const { return v[i] != 0; }
+  void set(int i, bool b) { v[i] = b ? -1 : 0; }
+
+  friend Mask operator&(Mask a, Mask b) { return fromVector(a.v & b.v); }
+  friend Mask operator|(Mask a, Mask b) { return fromVector(a.v | b.v); }
+  friend Mask operator^(Mask a, Mask b) { return fromVector(a.v ^ b.v); }
+  friend Mask operator!(Mask a) { return fromVector(~a.v); }
+  Mask& operator&=(Mask b) { return *this = *this & b; }
+  Mask& operator|=(Mask b) { return *this = *this | b; }
+};
+
+// ---- masks -----------------------------------------------------------------
+template <int N> uint32_t bits(Mask<N> m) {
+  uint32_t r = 0;
+  for (int i = 0; i < N; ++i) r |= (m.v[i] != 0 ? 1u : 0u) << i;
+  return r;
+}
+template <int N> bool any(Mask<N> m) { return bits(m) != 0; }
+template <int N> bool all(Mask<N> m) { return bits(m) == (N == 32 ? ~0u : ((1u << N) - 1u)); }
+template <int N> bool none(Mask<N> m) { return !any(m); }
+inline bool any(bool b) { return b; }
+inline bool all(bool b) { return b; }
+inline bool none(bool b) { return !b; }
+
+// ---- select and element-wise functions -------------------------------------
+// select(m, a, b): a where m is set, b elsewhere.
+template <int N> Float<N> select(Mask<N> m, Float<N> a, Float<N> b) {
+  return Float<N>::fromVector(m.v ? a.v : b.v);
+}
+template <int N> Int<N> select(Mask<N> m, Int<N> a, Int<N> b) { return Int<N>::fromVector(m.v ? a.v : b.v); }
+template <int N> Mask<N> select(Mask<N> m, Mask<N> a, Mask<N> b) {
+  return Mask<N>::fromVector(m.v ? a.v : b.v);
+}
+inline float select(bool m, float a, float b) { return m ? a : b; }
+inline int32_t select(bool m, int32_t a, int32_t b) { return m ? a : b; }
+
+// min/max are defined as comparisons: min(a, b) = a < b ? a : b. With a NaN
+// operand the result is b, at every width.
+template <int N> Float<N> min(Float<N> a, Float<N> b) { return select(a < b, a, b); }
+template <int N> Float<N> max(Float<N> a, Float<N> b) { return select(a > b, a, b); }
+inline float min(float a, float b) { return a < b ? a : b; }
+inline float max(float a, float b) { return a > b ? a : b; }
+template <int N> Int<N> min(Int<N> a, Int<N> b) { return select(a < b, a, b); }
+template <int N> Int<N> max(Int<N> a, Int<N> b) { return select(a > b, a, b); }
+
+template <class F> F clamp(F x, F lo, F hi) { return min(max(x, lo), hi); }
+
+template <int N> Float<N> abs(Float<N> a) {
+  Float<N> r;
+  for (int i = 0; i < N; ++i) r.v[i] = std::fabs(a.v[i]);
+  return r;
+}
+template <int N> Float<N> sqrt(Float<N> a) {
+  Float<N> r;
+  for (int i = 0; i < N; ++i) r.v[i] = std::sqrt(a.v[i]);
+  return r;
+}
+template <int N> Float<N> floor(Float<N> a) {
+  Float<N> r;
+  for (int i = 0; i < N; ++i) r.v[i] = std::floor(a.v[i]);
+  return r;
+}
+template <int N> Float<N> ceil(Float<N> a) {
+  Float<N> r;
+  for (int i = 0; i < N; ++i) r.v[i] = std::ceil(a.v[i]);
+  return r;
+}
+// Round half to even, as the default IEEE rounding mode does.
+template <int N> Float<N> roundEven(Float<N> a) {
+  Float<N> r;
+  for (int i = 0; i < N; ++i) r.v[i] = std::nearbyint(a.v[i]);
+  return r;
+}
+template <int N> Float<N> trunc(Float<N> a) {
+  Float<N> r;
+  for (int i = 0; i < N; ++i) r.v[i] = std::trunc(a.v[i]);
+  return r;
+}
+inline float abs(float a) { return std::fabs(a); }
+inline float sqrt(float a) { return std::sqrt(a); }
+inline float floor(float a) { return std::floor(a); }
+inline float ceil(float a) { return std::ceil(a); }
+inline float roundEven(float a) { return std::nearbyint(a); }
+inline float trunc(float a) { return std::trunc(a); }
+
+template <int N> Mask<N> isNan(Float<N> a) { return a != a; }
+inline bool isNan(float a) { return a != a; }
+
+// Conversions. toInt truncates toward zero; values outside int32 are undefined
+// in C++, so callers clamp first.
+template <int N> Int<N> toInt(Float<N> a) { return Int<N>::fromVector(__builtin_convertvector(a.v, typename Int<N>::Vec)); }
+template <int N> Float<N> toFloat(Int<N> a) { return Float<N>::fromVector(__builtin_convertvector(a.v, typename Float<N>::Vec)); }
+template <int N> Int<N> bitcastToInt(Float<N> a) {
+  Int<N> r;
+  std::memcpy(&r.v, &a.v, sizeof(r.v));
+  return r;
+}
+template <int N> Float<N> bitcastToFloat(Int<N> a) {
+  Float<N> r;
+  std::memcpy(&r.v, &a.v, sizeof(r.v));
+  return r;
+}
+
+// ---- 2x2 quad derivatives (fragment lane types only) -----------------------
+// Coarse derivatives, as OpenGL's dFdxCoarse/dFdyCoarse: one value per quad,
+// the difference along the quad's top row and left column.
+template <int N> Float<N> ddx(Float<N> a) {
+  static_assert(N % 4 == 0, "derivatives need whole 2x2 quads");
+  Float<N> r;
+  for (int q = 0; q < N; q += 4) {
+    const float d = a.v[q + 1] - a.v[q];
+    for (int i = 0; i < 4; ++i) r.v[q + i] = d;
+  }
+  return r;
+}
+// y grows downward in image space; OpenGL's window y grows upward, so the
+// OpenGL convention flips the sign (see FragmentInput::yDirection).
+template <int N> Float<N> ddyImage(Float<N> a) {
+  static_assert(N % 4 == 0, "derivatives need whole 2x2 quads");
+  Float<N> r;
+  for (int q = 0; q < N; q += 4) {
+    const float d = a.v[q + 2] - a.v[q];
+    for (int i = 0; i < 4; ++i) r.v[q + i] = d;
+  }
+  return r;
+}
+
+// Helpers for code generic over float and lane types.
+template <class F> struct LaneTraits;
+template <int N> struct LaneTraits<Float<N>> {
+  using MaskType = Mask<N>;
+  using IntType = Int<N>;
+  static constexpr int kLanes = N;
+};
+template <> struct LaneTraits<float> {
+  using MaskType = bool;
+  using IntType = int32_t;
+  static constexpr int kLanes = 1;
+};
+template <class F> using MaskOf = typename LaneTraits<F>::MaskType;
+template <class F> using IntOf = typename LaneTraits<F>::IntType;
+
+}  // namespace tessera::simd
+
+namespace tessera {
+using simd::Float;
+using simd::Int;
+using simd::Mask;
+}  // namespace tessera

@@ -1,0 +1,13 @@
+// The whole public API of tessera.
+#pragma once
+
+#include <tessera/core/error.hpp>
+#include <tessera/core/limits.hpp>
+#include <tessera/math/vec.hpp>
+#include <tessera/pipeline/formats.hpp>
+#include <tessera/pipeline/renderer.hpp>
+#include <tessera/pipeline/resources.hpp>
+#include <tessera/pipeline/shader.hpp>
+#include <tessera/pipeline/state.hpp>
+#include <tessera/pipeline/stats.hpp>
+#include <tessera/simd/lanes.hpp>

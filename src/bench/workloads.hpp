@@ -1,0 +1,89 @@
+// The benchmark workloads of shared/bench/WORKLOADS.md, drawn through the public API:
+//   W1 overdraw-opaque  16 full-screen quads, nearest first, depth test LESS (depth rejection);
+//   W2 overdraw-blend   the same quads back to front, blending SRC_ALPHA / ONE_MINUS_SRC_ALPHA (fill rate);
+//   W4 triangles-1M     a 512 x 1024 UV sphere, back faces culled, per-pixel Blinn-Phong (geometry rate).
+// W3 (texturing) and W5 (4x MSAA, shadow map) need features the renderer does not have yet.
+//
+// A workload builds everything that is not part of a frame (buffers, shaders, state, targets) when it is
+// made, so that renderFrame() times exactly what WORKLOADS.md times: the clear and the draws.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <tessera/pipeline/renderer.hpp>
+#include <tessera/pipeline/resources.hpp>
+#include <tessera/pipeline/stats.hpp>
+
+namespace tessera::bench {
+
+constexpr int kDefaultWidth = 1920;
+constexpr int kDefaultHeight = 1080;
+constexpr int kDefaultStacks = 512;   // W4
+constexpr int kDefaultSlices = 1024;  // W4
+
+// The clear colour of every workload, (0.1, 0.1, 0.15, 1): stored as (26, 26, 38, 255).
+constexpr Vec4f kClearColor{0.1f, 0.1f, 0.15f, 1.0f};
+
+struct WorkloadOptions {
+  int width = kDefaultWidth;  // smaller targets let tests and micro-benchmarks run the same code quickly
+  int height = kDefaultHeight;
+  int stacks = kDefaultStacks;  // W4 only
+  int slices = kDefaultSlices;  // W4 only
+};
+
+class Workload {
+ public:
+  virtual ~Workload() = default;
+  Workload(const Workload&) = delete;
+  Workload& operator=(const Workload&) = delete;
+
+  const std::string& id() const { return id_; }      // "W1"
+  const std::string& name() const { return name_; }  // "overdraw-opaque"
+
+  // One whole frame: clear colour and depth, then every draw. Pipeline statistics are reset first, so
+  // stats() describes the last frame.
+  void renderFrame();
+
+  // The work one frame does, in unit(): fragments for W1/W2 (16 per pixel), triangles submitted for W4.
+  double workPerFrame() const { return workPerFrame_; }
+  // The throughput unit glpeer reports for this workload ("Mfrag/s" or "Mtri/s"); work / 1e6 per second.
+  const std::string& unit() const { return unit_; }
+
+  const ColorTarget& color() const { return color_; }
+  const DepthStencilTarget& depth() const { return depth_; }
+  const PipelineStats& stats() const { return renderer_.stats(); }
+  int width() const { return color_.width(); }
+  int height() const { return color_.height(); }
+
+ protected:
+  Workload(std::string id, std::string name, std::string unit, double workPerFrame, int width, int height);
+  // The draws of one frame, after the targets have been cleared.
+  virtual void draw() = 0;
+
+  Renderer renderer_;
+  ColorTarget color_;
+  DepthStencilTarget depth_;
+  Framebuffer framebuffer_;
+
+ private:
+  std::string id_, name_, unit_;
+  double workPerFrame_;
+};
+
+// The workloads implemented here, in order ("W1", "W2", "W4").
+std::vector<std::string> workloadIds();
+
+// Makes workload `id` ("W1", "W2" or "W4"); nullptr for any other name. Throws tessera::Error for a size
+// the targets refuse, or a sphere with fewer than 1 stack or slice.
+std::unique_ptr<Workload> makeWorkload(std::string_view id, const WorkloadOptions& options = {});
+
+std::unique_ptr<Workload> makeOverdrawOpaque(int width = kDefaultWidth, int height = kDefaultHeight);
+std::unique_ptr<Workload> makeOverdrawBlend(int width = kDefaultWidth, int height = kDefaultHeight);
+// stacks >= 1 and slices >= 1 (else tessera::Error InvalidArgument); 2 * stacks * slices triangles.
+std::unique_ptr<Workload> makeTriangles1M(int width = kDefaultWidth, int height = kDefaultHeight,
+                                          int stacks = kDefaultStacks, int slices = kDefaultSlices);
+
+}  // namespace tessera::bench

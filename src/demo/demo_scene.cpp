@@ -1,0 +1,545 @@
+#include "demo/demo_scene.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <tessera/core/error.hpp>
+#include <tessera/math/functions.hpp>
+#include <tessera/math/mat.hpp>
+#include <tessera/math/transform.hpp>
+#include <tessera/pipeline/renderer.hpp>
+#include <tessera/pipeline/shader.hpp>
+#include <tessera/pipeline/state.hpp>
+
+#include "demo/meshes.hpp"
+
+namespace tessera::demo {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// ---- the scene, in world units (metres), y up, the slab's top at y = 0 ----------------------------------
+
+// The camera sits low over the slab with a deep near plane: the near rectangle reaches below y = 0, so
+// the near plane cuts the slab inside the view (see nearCutRow()).
+constexpr Vec3d kEye{0.35, 0.42, 5.6};
+constexpr Vec3d kTarget{-0.1, 0.0, 0.0};
+constexpr double kFovY = 50.0 * kPi / 180.0;
+constexpr double kNear = 1.0;
+constexpr double kFar = 250.0;
+
+constexpr float kSlabHalfSize = 100.0f;  // far beyond the fog, so its edge never shows
+constexpr float kSlabThickness = 0.5f;
+
+enum class Pattern : int { Plain, Checker, Emissive };
+
+struct Object {
+  const Mesh* mesh;
+  Mat4d model;
+  Vec3f albedo;  // linear
+  float specular = 0.4f;
+  int shininess = 48;  // Blinn-Phong exponent
+  float alpha = 1.0f;  // < 1: translucent, drawn in the blended pass
+  Pattern pattern = Pattern::Plain;
+  Vec3d centre{};  // for sorting and shadow casting
+  float castRadius = 0.0f;  // > 0: casts a soft sun shadow and contact occlusion as a sphere of this radius
+};
+
+// Shadow and occlusion casters: spheres standing in for the opaque objects (the torus as a ring of them).
+constexpr int kMaxCasters = 24;
+struct Caster {
+  Vec3f centre;
+  float radius;
+  int owner;  // the object it stands for; an object does not shadow itself
+};
+
+// Uniforms every lit draw shares.
+struct Lighting {
+  Vec3f eye;
+  Vec3f sunDirection;  // towards the sun, unit
+  Vec3f sunColour;
+  Vec3f pointPosition;
+  Vec3f pointColour;
+  Vec3f skyAmbient, groundAmbient;
+  Vec3f fogColour;
+  float fogDensity;
+  std::array<Caster, kMaxCasters> casters;
+  int casterCount = 0;
+};
+
+// Display encoding: sqrt (gamma 2) rather than the sRGB curve, since sqrt is one correctly rounded
+// operation and so bit-identical at every lane width. Values are clamped to [0, 1] first.
+template <class F> Vec3<F> encode(const Vec3<F>& c) {
+  return {simd::sqrt(simd::clamp(c.x, F(0.0f), F(1.0f))), simd::sqrt(simd::clamp(c.y, F(0.0f), F(1.0f))),
+          simd::sqrt(simd::clamp(c.z, F(0.0f), F(1.0f)))};
+}
+
+template <class F> Vec3<F> splat(const Vec3f& v) { return Vec3<F>(F(v.x), F(v.y), F(v.z)); }
+
+// x^n for a whole n >= 0 by repeated squaring: the classic Blinn-Phong exponent, a handful of exact-order
+// multiplies instead of log2 and exp2 per pixel.
+template <class F> F powInt(F x, int n) {
+  F result(1.0f);
+  for (; n > 0; n >>= 1) {
+    if (n & 1) result = result * x;
+    x = x * x;
+  }
+  return result;
+}
+
+// Fog transmittance ~ e^-x for x >= 0 as 1 / (1 + x + x^2/2 + x^3/6): the reciprocal of e^x's Taylor
+// polynomial, which stays in (0, 1] and falls monotonically, which is all fog needs.
+template <class F> F fogTransmittance(F x) {
+  return F(1.0f) / (F(1.0f) + x * (F(1.0f) + x * (F(0.5f) + x * F(1.0f / 6.0f))));
+}
+
+// ---- shaders -----------------------------------------------------------------------------------------
+
+// Mesh vertex shader: world position (varyings 0-2), world normal (3-5) and uv (6-7).
+struct MeshVS {
+  static constexpr int kVaryingCount = 8;
+  Mat4f model;
+  Mat3f normal;  // inverse transpose of model's 3x3
+  Mat4f viewProjection;
+
+  template <class F> void operator()(const VertexInput<F>& in, VertexOutput<F>& out) const {
+    const Vec4<F> world = model * in.attributes[kPositionLocation];
+    out.position = viewProjection * world;
+    const Vec3<F> n = normal * in.attributes[kNormalLocation].xyz();
+    out.varyings[0] = world.x;
+    out.varyings[1] = world.y;
+    out.varyings[2] = world.z;
+    out.varyings[3] = n.x;
+    out.varyings[4] = n.y;
+    out.varyings[5] = n.z;
+    out.varyings[6] = in.attributes[kUvLocation].x;
+    out.varyings[7] = in.attributes[kUvLocation].y;
+  }
+};
+
+// Box-filtered checkerboard of unit squares (after Inigo Quilez, "filterable procedurals"): the
+// footprint w of a pixel comes from the quad derivatives, so distant squares fade to grey instead of
+// aliasing into moire.
+template <class F> F filteredChecker(const FragmentInput<F>& in, F u, F v) {
+  const F wu = simd::max(simd::abs(in.dFdx(u)), simd::abs(in.dFdy(u))) + F(0.001f);
+  const F wv = simd::max(simd::abs(in.dFdx(v)), simd::abs(in.dFdy(v))) + F(0.001f);
+  const auto tri = [](F x) { return simd::abs(fract(x * F(0.5f)) - F(0.5f)); };
+  const F iu = F(2.0f) * (tri(u - F(0.5f) * wu) - tri(u + F(0.5f) * wu)) / wu;
+  const F iv = F(2.0f) * (tri(v - F(0.5f) * wv) - tri(v + F(0.5f) * wv)) / wv;
+  return F(0.5f) - F(0.5f) * iu * iv;
+}
+
+// Per-pixel Blinn-Phong with a sun and a point light, hemisphere ambient, sphere-caster shadows and
+// occlusion, exponential fog. Back faces flip the normal (two-sided lighting) except on the checkered
+// slab, whose back faces are only ever seen where the near plane has cut it open: they are drawn as a
+// hatched cross-section, as in an engineering drawing.
+struct LitFS {
+  const Lighting* lighting;
+  Vec3f albedo;
+  float specular;
+  int shininess;
+  float alpha;
+  Pattern pattern;
+  int self;  // index of the object, to skip its own casters
+
+  template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
+    const Lighting& l = *lighting;
+    const Vec3<F> p(in.varyings[0], in.varyings[1], in.varyings[2]);
+    if (pattern == Pattern::Emissive) {
+      out.colors[0] = Vec4<F>(encode(splat<F>(albedo)), F(1.0f));
+      return;
+    }
+    if (pattern == Pattern::Checker && !in.frontFacing) {
+      // 45-degree hatching in window pixels: period 12, a third of it dark.
+      const F h = fract((in.fragCoord.x + in.fragCoord.y) * F(1.0f / 12.0f));
+      const F t = simd::select(h < F(0.33f), F(1.0f), F(0.0f));
+      const Vec3<F> cut = mix(splat<F>({0.55f, 0.16f, 0.10f}), splat<F>({0.16f, 0.03f, 0.02f}), t);
+      out.colors[0] = Vec4<F>(encode(cut), F(1.0f));
+      return;
+    }
+    Vec3<F> n = normalize(Vec3<F>(in.varyings[3], in.varyings[4], in.varyings[5]));
+    if (!in.frontFacing) n = -n;
+    const Vec3<F> toEye = splat<F>(l.eye) - p;
+    const F eyeDistance = length(toEye);
+    const Vec3<F> v = toEye / eyeDistance;
+
+    Vec3<F> base = splat<F>(albedo);
+    if (pattern == Pattern::Checker) {
+      const F c = filteredChecker(in, p.x, p.z);
+      base = mix(splat<F>({0.60f, 0.58f, 0.54f}), splat<F>({0.22f, 0.22f, 0.23f}), c);
+    }
+
+    // Casters: soft sun shadow (the penumbra widens with distance from the caster) and an analytic
+    // sphere occlusion term for the ambient light (Quilez: cos(theta) r^2 / d^2).
+    const Vec3<F> sun = splat<F>(l.sunDirection);
+    F shadow(1.0f), occlusion(0.0f);
+    for (int i = 0; i < l.casterCount; ++i) {
+      const Caster& c = l.casters[size_t(i)];
+      if (c.owner == self) continue;
+      const Vec3<F> oc = splat<F>(c.centre) - p;
+      const F t = dot(oc, sun);
+      const F d2 = dot(oc, oc);
+      const F perpendicular = simd::sqrt(simd::max(d2 - t * t, F(0.0f)));
+      const F width = F(0.03f) + F(0.09f) * simd::max(t, F(0.0f));
+      const F lit = smoothstep(F(c.radius) - width, F(c.radius) + width, perpendicular);
+      shadow = shadow * simd::select(t > F(0.0f), lit, F(1.0f));
+      const F d = simd::sqrt(d2);
+      const F facing = simd::max(dot(n, oc) / d, F(0.0f));
+      occlusion = occlusion + facing * F(c.radius * c.radius) / d2;
+    }
+    const F ambientVisibility = simd::clamp(F(1.0f) - occlusion, F(0.0f), F(1.0f));
+
+    // Sun.
+    const F sunDiffuse = simd::max(dot(n, sun), F(0.0f));
+    const Vec3<F> sunHalf = normalize(sun + v);
+    const F lightFacing = simd::select(sunDiffuse > F(0.0f), F(1.0f), F(0.0f));
+    const F sunSpecular = powInt(simd::max(dot(n, sunHalf), F(0.0f)), shininess) * lightFacing;
+
+    // Point light, inverse-square with a soft core so it stays finite near the bulb.
+    const Vec3<F> toPoint = splat<F>(l.pointPosition) - p;
+    const F pointD2 = dot(toPoint, toPoint);
+    const Vec3<F> pointDir = toPoint / simd::sqrt(pointD2);
+    const F attenuation = F(1.0f) / (F(1.0f) + F(1.6f) * pointD2);
+    const F pointDiffuse = simd::max(dot(n, pointDir), F(0.0f));
+    const Vec3<F> pointHalf = normalize(pointDir + v);
+    const F pointFacing = simd::select(pointDiffuse > F(0.0f), F(1.0f), F(0.0f));
+    const F pointSpecular = powInt(simd::max(dot(n, pointHalf), F(0.0f)), shininess) * pointFacing;
+
+    // Hemisphere ambient: sky colour from above, light bounced off the floor from below.
+    const F up = F(0.5f) + F(0.5f) * n.y;
+    const Vec3<F> ambient = mix(splat<F>(l.groundAmbient), splat<F>(l.skyAmbient), up) * ambientVisibility;
+
+    const Vec3<F> sunLight = splat<F>(l.sunColour) * (shadow * sunDiffuse);
+    const Vec3<F> pointLight = splat<F>(l.pointColour) * (attenuation * pointDiffuse);
+    Vec3<F> colour = base * (ambient + sunLight + pointLight);
+    colour = colour + splat<F>(l.sunColour) * (F(specular) * sunSpecular * shadow) +
+             splat<F>(l.pointColour) * (F(specular) * pointSpecular * attenuation);
+
+    F a(alpha);
+    if (alpha < 1.0f) {
+      // Glass-like: more opaque at grazing angles (Schlick's Fresnel term), and highlights stay bright.
+      const F k = F(1.0f) - simd::abs(dot(n, v));
+      const F k2 = k * k;
+      a = a + (F(1.0f) - a) * (k2 * k2 * k);
+      a = simd::max(a, simd::min(F(specular) * sunSpecular * shadow, F(1.0f)));
+    }
+
+    // Exponential fog towards the horizon colour, so the far slab melts into the sky.
+    const F fog = fogTransmittance(F(l.fogDensity) * eyeDistance);
+    colour = mix(splat<F>(l.fogColour), colour, fog);
+    out.colors[0] = Vec4<F>(encode(colour), a);
+  }
+};
+
+// Sky: a full-screen triangle, drawn first without the depth test. Varyings 0-1: NDC x, y, from which the fragment shader
+// rebuilds the view ray.
+struct SkyVS {
+  static constexpr int kVaryingCount = 2;
+  template <class F> void operator()(const VertexInput<F>& in, VertexOutput<F>& out) const {
+    const Vec4<F> p = in.attributes[0];
+    out.position = Vec4<F>(p.x, p.y, F(0.0f), F(1.0f));  // depth is unused: the sky draws without the test
+    out.varyings[0] = p.x;
+    out.varyings[1] = p.y;
+  }
+};
+
+struct SkyFS {
+  Vec3f forward, right, up;  // camera basis, right and up scaled by the half-extents of the view at distance 1
+  Vec3f sunDirection;
+  Vec3f horizon, zenith, sunColour;
+
+  template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
+    const Vec3<F> ray = normalize(splat<F>(forward) + splat<F>(right) * in.varyings[0] + splat<F>(up) * in.varyings[1]);
+    const F elevation = simd::max(ray.y, F(0.0f));
+    // sqrt bends the gradient so that the pale band hugs the horizon.
+    Vec3<F> c = mix(splat<F>(horizon), splat<F>(zenith), simd::sqrt(elevation));
+    const F s = simd::max(dot(ray, splat<F>(sunDirection)), F(0.0f));
+    const F glow = powInt(s, 24) * F(0.35f) + powInt(s, 600) * F(2.0f);
+    c = c + splat<F>(sunColour) * glow;
+    out.colors[0] = Vec4<F>(encode(c), F(1.0f));
+  }
+};
+
+// ---- the frame -----------------------------------------------------------------------------------------
+
+struct Camera {
+  Mat4d view, projection;
+  Mat4f viewProjection;
+  double aspect;
+};
+
+Camera makeCamera(int width, int height) {
+  Camera c;
+  c.aspect = double(width) / double(height);
+  c.view = lookAt(kEye, kTarget, Vec3d{0.0, 1.0, 0.0});
+  c.projection = perspective(kFovY, c.aspect, kNear, kFar);
+  c.viewProjection = Mat4f(c.projection * c.view);
+  return c;
+}
+
+// Image-space pixel where world point p projects (OpenGL viewport over the whole target, y flipped).
+Vec2i project(const Camera& camera, int width, int height, const Vec3d& p) {
+  const Vec4d clip = camera.projection * (camera.view * Vec4d(p, 1.0));
+  const double x = (clip.x / clip.w * 0.5 + 0.5) * double(width);
+  const double y = (0.5 - clip.y / clip.w * 0.5) * double(height);
+  return {int(std::floor(x)), int(std::floor(y))};
+}
+
+Mat4d placed(const Vec3d& position, double yawDegrees, double pitchDegrees = 0.0) {
+  return translate(position) * rotateY(yawDegrees * kPi / 180.0) * rotateX(pitchDegrees * kPi / 180.0);
+}
+
+// All meshes and objects of the scene. Built once per frame; cheap next to rendering.
+struct Scene {
+  Mesh sphere = makeUvSphere(1.0f, 48, 24);
+  Mesh bulb = makeUvSphere(1.0f, 12, 6);
+  Mesh cube = makeBox({1.0f, 1.0f, 1.0f});
+  Mesh torus = makeTorus(0.55f, 0.2f, 64, 24);
+  Mesh slab = makeBox({kSlabHalfSize, 0.5f * kSlabThickness, kSlabHalfSize});
+  std::vector<Object> opaque, translucent;
+  Lighting lighting;
+};
+
+// Named positions, shared with demoProbes().
+constexpr Vec3d kRedSphere{-1.15, 0.75, -0.7};
+constexpr double kRedRadius = 0.75;
+constexpr Vec3d kBlueBox{-2.3, 0.6, -2.8};
+constexpr Vec3d kGlassSphere{-0.35, 0.5, 0.9};
+constexpr double kGlassRadius = 0.5;
+constexpr Vec3d kPointLight{0.55, 1.45, 0.6};
+
+Object sphereObject(const Mesh& mesh, const Vec3d& centre, double radius, Vec3f albedo) {
+  Object o{&mesh, translate(centre) * scale(radius), albedo};
+  o.centre = centre;
+  o.castRadius = float(radius);
+  return o;
+}
+
+Object boxObject(const Mesh& mesh, const Vec3d& centre, const Vec3d& half, double yawDegrees, Vec3f albedo) {
+  Object o{&mesh, placed(centre, yawDegrees) * scale(half), albedo};
+  o.centre = centre;
+  o.castRadius = float(std::min({half.x, half.y, half.z}) * 1.1);
+  return o;
+}
+
+void buildScene(Scene& s) {
+  // Opaque objects. The blue box stands behind the red sphere but is drawn after it, so it only looks
+  // right with the depth test.
+  Object slab{&s.slab, translate(Vec3d{0.0, -0.5 * kSlabThickness, 0.0}), {1, 1, 1}, 0.25f, 24};
+  slab.pattern = Pattern::Checker;
+  s.opaque.push_back(slab);
+  {
+    Object red = sphereObject(s.sphere, kRedSphere, kRedRadius, {0.72f, 0.06f, 0.04f});
+    red.specular = 0.6f;
+    red.shininess = 64;
+    s.opaque.push_back(red);
+  }
+  s.opaque.push_back(boxObject(s.cube, kBlueBox, {0.6, 0.6, 0.6}, 28.0, {0.10f, 0.20f, 0.50f}));
+  {
+    const Vec3d centre{1.25, 0.76, -1.9};
+    Object gold{&s.torus, placed(centre, -35.0, 90.0), {0.85f, 0.55f, 0.12f}, 0.9f, 96};
+    gold.centre = centre;
+    s.opaque.push_back(gold);
+  }
+  s.opaque.push_back(sphereObject(s.sphere, {2.45, 0.42, -0.35}, 0.42, {0.10f, 0.45f, 0.18f}));
+  s.opaque.push_back(boxObject(s.cube, {3.3, 1.2, -4.8}, {0.45, 1.2, 0.45}, 18.0, {0.70f, 0.66f, 0.58f}));
+  s.opaque.push_back(sphereObject(s.sphere, {-4.2, 1.1, -8.5}, 1.1, {0.35f, 0.12f, 0.45f}));
+  s.opaque.push_back(boxObject(s.cube, {0.55, 0.18, 0.05}, {0.32, 0.18, 0.32}, -12.0, {0.75f, 0.72f, 0.68f}));
+  {
+    Object bulb{&s.bulb, translate(kPointLight) * scale(0.07), {1.0f, 0.85f, 0.6f}};
+    bulb.pattern = Pattern::Emissive;
+    s.opaque.push_back(bulb);
+  }
+
+  // Translucent objects, sorted back to front in renderDemoScene.
+  {
+    Object glass = sphereObject(s.sphere, kGlassSphere, kGlassRadius, {0.45f, 0.75f, 0.95f});
+    glass.alpha = 0.28f;
+    glass.specular = 1.0f;
+    glass.shininess = 128;
+    glass.castRadius = 0.0f;
+    s.translucent.push_back(glass);
+  }
+  {
+    const Vec3d centre{1.75, 0.55, 0.35};
+    Object pane{&s.cube, placed(centre, -24.0) * scale(Vec3d{0.6, 0.55, 0.04}), {1.0f, 0.45f, 0.08f}, 0.5f, 64};
+    pane.alpha = 0.5f;
+    pane.centre = centre;
+    s.translucent.push_back(pane);
+  }
+  {
+    const Vec3d centre{-0.2, 0.5, -3.6};
+    Object violet{&s.cube, placed(centre, 45.0) * scale(0.5), {0.55f, 0.25f, 0.85f}, 0.5f, 64};
+    violet.alpha = 0.45f;
+    violet.centre = centre;
+    s.translucent.push_back(violet);
+  }
+
+  Lighting& l = s.lighting;
+  l.eye = Vec3f(kEye);
+  l.sunDirection = Vec3f(normalize(Vec3d{-0.55, 0.62, 0.45}));
+  l.sunColour = {1.15f, 1.05f, 0.90f};
+  l.pointPosition = Vec3f(kPointLight);
+  l.pointColour = {1.6f, 1.1f, 0.6f};
+  l.skyAmbient = {0.20f, 0.26f, 0.36f};
+  l.groundAmbient = {0.09f, 0.08f, 0.07f};
+  l.fogColour = {0.66f, 0.72f, 0.80f};
+  l.fogDensity = 0.028f;
+  for (size_t i = 0; i < s.opaque.size(); ++i) {
+    const Object& o = s.opaque[i];
+    if (o.castRadius > 0.0f && l.casterCount < kMaxCasters) {
+      l.casters[size_t(l.casterCount++)] = {Vec3f(o.centre), o.castRadius, int(i)};
+    }
+    if (o.mesh == &s.torus) {
+      // The ring as ten spheres of the tube radius, placed along the torus' own circle.
+      for (int k = 0; k < 10 && l.casterCount < kMaxCasters; ++k) {
+        const double a = 2.0 * kPi * k / 10.0;
+        const Vec3d local{0.55 * tessera::cos(a), 0.0, -0.55 * tessera::sin(a)};
+        const Vec3d world = transformPoint(o.model, local);
+        l.casters[size_t(l.casterCount++)] = {Vec3f(world), 0.2f, int(i)};
+      }
+    }
+  }
+}
+
+void drawObject(Renderer& renderer, const Framebuffer& fb, const PipelineState& state, const Camera& camera,
+                const Lighting& lighting, const Object& o, int self) {
+  const GpuMesh gpu(*o.mesh);
+  MeshVS vs{Mat4f(o.model), Mat3f(normalMatrix(o.model)), camera.viewProjection};
+  LitFS fs{&lighting, o.albedo, o.specular, o.shininess, o.alpha, o.pattern, self};
+  DrawArgs args;
+  args.count = gpu.indexCount;
+  args.indexed = true;
+  renderer.draw(fb, state, gpu.inputs(), bindShaders(vs, fs), args);
+}
+
+}  // namespace
+
+void renderDemoScene(ColorTarget& color, DepthStencilTarget& depth, PipelineStats* stats) {
+  renderDemoScene(color, depth, DemoSceneParts{}, stats);
+}
+
+void renderDemoScene(ColorTarget& color, DepthStencilTarget& depth, const DemoSceneParts& parts,
+                     PipelineStats* stats) {
+  if (color.width() != depth.width() || color.height() != depth.height()) {
+    throw Error(ErrorCode::Mismatch, "demo scene: colour target is " + std::to_string(color.width()) + "x" +
+                                         std::to_string(color.height()) + " but depth target is " +
+                                         std::to_string(depth.width()) + "x" + std::to_string(depth.height()));
+  }
+  const Camera camera = makeCamera(color.width(), color.height());
+  Scene scene;
+  buildScene(scene);
+  const Lighting& lighting = scene.lighting;
+
+  color.clear({0.45f, 0.55f, 0.70f, 1.0f});
+  depth.clear(1.0f);
+  Framebuffer fb;
+  fb.colors = {&color};
+  fb.depthStencil = &depth;
+  Renderer renderer;
+
+  if (parts.sky) {
+    // Depth test off: the sky only sets the background; it writes no depth.
+    PipelineState state;
+    const std::vector<Vec2f> corners = {{-1.0f, -1.0f}, {3.0f, -1.0f}, {-1.0f, 3.0f}};
+    const Buffer buffer = Buffer::from(corners);
+    VertexInputs in;
+    in.bindings = {VertexBinding{sizeof(Vec2f)}};
+    in.buffers = {&buffer};
+    in.attributes = {{0, 0, VertexFormat::Float2, 0}};
+    const double tanHalf = tessera::sin(0.5 * kFovY) / tessera::cos(0.5 * kFovY);
+    const Vec3d forward = normalize(kTarget - kEye);
+    const Vec3d right = normalize(cross(forward, Vec3d{0.0, 1.0, 0.0}));
+    const Vec3d up = cross(right, forward);
+    SkyVS vs;
+    SkyFS fs{Vec3f(forward),          Vec3f(right * (tanHalf * camera.aspect)), Vec3f(up * tanHalf),
+             lighting.sunDirection,   lighting.fogColour,                       {0.16f, 0.33f, 0.70f},
+             {1.0f, 0.85f, 0.6f}};
+    DrawArgs args;
+    args.count = 3;
+    renderer.draw(fb, state, in, bindShaders(vs, fs), args);
+  }
+
+  if (parts.opaque) {
+    PipelineState state;
+    state.depth.testEnable = true;
+    state.depth.writeEnable = true;
+    state.depth.compare = CompareOp::Less;
+    for (size_t i = 0; i < scene.opaque.size(); ++i) {
+      const Object& o = scene.opaque[i];
+      // The slab is drawn two-sided so that its inside shows where the near plane cuts it.
+      state.raster.cullMode = o.pattern == Pattern::Checker ? CullMode::None : CullMode::Back;
+      drawObject(renderer, fb, state, camera, lighting, o, int(i));
+    }
+  }
+
+  if (parts.translucent) {
+    // Back to front by the distance of each object's centre from the eye; then each object's far side
+    // (front faces culled) before its near side, which orders a convex object's own layers.
+    std::vector<const Object*> order;
+    for (const Object& o : scene.translucent) order.push_back(&o);
+    std::stable_sort(order.begin(), order.end(), [](const Object* a, const Object* b) {
+      return length(a->centre - kEye) > length(b->centre - kEye);
+    });
+    PipelineState state;
+    state.depth.testEnable = true;
+    state.depth.writeEnable = false;
+    state.depth.compare = CompareOp::Less;
+    BlendTargetState& blend = state.blend.targets[0];
+    blend.enable = true;
+    blend.srcColor = BlendFactor::SrcAlpha;
+    blend.dstColor = BlendFactor::OneMinusSrcAlpha;
+    blend.srcAlpha = BlendFactor::One;  // keeps the target's alpha at 1 over opaque pixels
+    blend.dstAlpha = BlendFactor::OneMinusSrcAlpha;
+    for (const Object* o : order) {
+      for (CullMode cull : {CullMode::Front, CullMode::Back}) {
+        state.raster.cullMode = cull;
+        drawObject(renderer, fb, state, camera, lighting, *o, -1);
+      }
+    }
+  }
+
+  if (stats) *stats = renderer.stats();
+}
+
+DemoProbes demoProbes(int width, int height) {
+  const Camera camera = makeCamera(width, height);
+  const auto at = [&](const Vec3d& p) { return project(camera, width, height, p); };
+  DemoProbes probes;
+  probes.sky = at(kEye + Vec3d{-0.6, 3.2, -10.0});
+  probes.floor = at(Vec3d{0.9, 0.0, 2.6});
+  // Where the floor plane y = 0 meets the near plane, in NDC y: points kEye + n f + s n tan(fov/2) u.
+  const Vec3d forward = normalize(kTarget - kEye);
+  const Vec3d right = normalize(cross(forward, Vec3d{0.0, 1.0, 0.0}));
+  const Vec3d up = cross(right, forward);
+  const double tanHalf = tessera::sin(0.5 * kFovY) / tessera::cos(0.5 * kFovY);
+  const double cutNdcY = -(kEye.y + kNear * forward.y) / (kNear * tanHalf * up.y);
+  const double cutRow = (0.5 - 0.5 * cutNdcY) * double(height);
+  probes.nearCut = {width / 2, int(std::floor(0.5 * (cutRow + double(height))))};
+  // The red sphere's left flank, away from the glass sphere.
+  probes.opaqueSphere = at(kRedSphere + Vec3d{-0.5 * kRedRadius, 0.2, 0.5});
+  // Towards the blue box from the red sphere's centre, inside the sphere's outline.
+  {
+    const Vec2i red = at(kRedSphere), box = at(kBlueBox);
+    const Vec2i rim = at(kRedSphere + Vec3d{0.0, kRedRadius, 0.0});
+    const double radius = double(red.y - rim.y);
+    const double dx = box.x - red.x, dy = box.y - red.y, len = std::sqrt(dx * dx + dy * dy);
+    probes.occludedByNear = {int(red.x + dx / len * 0.75 * radius), int(red.y + dy / len * 0.75 * radius)};
+  }
+  // The glass sphere towards the red one, and down to the right, where only the slab is behind it.
+  {
+    const Vec2i glass = at(kGlassSphere), red = at(kRedSphere);
+    const Vec2i rim = at(kGlassSphere + Vec3d{0.0, kGlassRadius, 0.0});
+    const double radius = double(glass.y - rim.y);
+    const double dx = red.x - glass.x, dy = red.y - glass.y, len = std::sqrt(dx * dx + dy * dy);
+    probes.glassOverOpaque = {int(glass.x + dx / len * 0.6 * radius), int(glass.y + dy / len * 0.6 * radius)};
+    probes.glassOverFloor = {int(glass.x + 0.45 * radius), int(glass.y + 0.45 * radius)};
+  }
+  return probes;
+}
+
+}  // namespace tessera::demo

@@ -1,0 +1,315 @@
+// The reference path's draw loop: validation, then per instance vertex
+// shading (each vertex once, through a cache keyed by vertex number),
+// primitive assembly, clipping and rasterization, one primitive at a time in
+// submission order.
+#include <tessera/pipeline/renderer.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+#include <vector>
+
+#include "geometry/clipper.hpp"
+#include "geometry/primitive_assembly.hpp"
+#include "geometry/vertex_fetch.hpp"
+#include "output/fragment_backend.hpp"
+#include "pipeline/validate.hpp"
+#include "raster/rasterizer.hpp"
+#include "setup/triangle_setup.hpp"
+
+namespace tessera {
+
+namespace {
+
+using geometry::ClipVertex;
+
+// The pixels a draw may touch, in image space: the target, the viewport's
+// pixel centres and the scissor rectangle intersected.
+setup::PixelRect drawRect(const PipelineState& s, const Viewport& vp, int width, int height) {
+  const bool openGL = s.raster.convention == Convention::OpenGL;
+  setup::PixelRect r{0, 0, width, height};
+  auto intersect = [&r](int x0, int y0, int x1, int y1) {
+    r.x0 = std::max(r.x0, x0);
+    r.y0 = std::max(r.y0, y0);
+    r.x1 = std::min(r.x1, x1);
+    r.y1 = std::min(r.y1, y1);
+  };
+  // Pixels whose centres lie inside the viewport rectangle.
+  const float top = openGL ? float(height) - (vp.y + vp.height) : vp.y;
+  intersect(int(std::ceil(vp.x - 0.5f)), int(std::ceil(top - 0.5f)), int(std::ceil(vp.x + vp.width - 0.5f)),
+            int(std::ceil(top + vp.height - 0.5f)));
+  if (s.scissor) {
+    const Scissor& sc = *s.scissor;
+    const int sy = openGL ? height - (sc.y + sc.height) : sc.y;
+    intersect(sc.x, sy, sc.x + sc.width, sy + sc.height);
+  }
+  if (r.x1 < r.x0) r.x1 = r.x0;
+  if (r.y1 < r.y0) r.y1 = r.y0;
+  return r;
+}
+
+bool finitePosition(const float* v) {
+  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]);
+}
+
+// Everything one draw needs, set up once.
+class DrawContext {
+ public:
+  DrawContext(const Framebuffer& fb, const PipelineState& state, const VertexInputs& inputs, const ShaderSet& shaders,
+              const DrawArgs& args, const pipeline::DrawExtent& extent, PipelineStats& stats)
+      : state_(state),
+        inputs_(inputs),
+        shaders_(shaders),
+        args_(args),
+        extent_(extent),
+        stats_(stats),
+        layout_(shaders.table->varyingCount, state.raster.clipDistanceMask),
+        viewport_(state.viewport.value_or(Viewport{0, 0, float(extent.width), float(extent.height), 0, 1})),
+        transform_(viewport_, state.raster.convention, extent.height),
+        rect_(drawRect(state, viewport_, extent.width, extent.height)),
+        fetcher_(inputs),
+        backend_(fb, state, shaders, transform_.minDepth, transform_.maxDepth, stats) {
+    const Convention conv = state.raster.convention;
+    provoking_ = state.raster.provokingVertex.value_or(conv == Convention::OpenGL ? ProvokingVertex::Last
+                                                                                  : ProvokingVertex::First);
+    planes_.guardX = std::max(1.0f, kGuardBandPixels / (viewport_.width * 0.5f));
+    planes_.guardY = std::max(1.0f, kGuardBandPixels / (viewport_.height * 0.5f));
+    planes_.zeroToOneDepth = conv == Convention::Direct3D;
+    planes_.clipDepth = !state.raster.depthClamp;
+    planes_.userMask = state.raster.clipDistanceMask;
+    planes_.clipDistanceOffset = layout_.clipDistanceOffset();
+    planes_.floatCount = layout_.floatCount;
+
+    setup_.viewport = transform_;
+    setup_.scissor = rect_;
+    setup_.cullMode = state.raster.cullMode;
+    setup_.frontFace = state.raster.frontFace;
+    setup_.biasConstant = state.depth.biasConstant;
+    setup_.biasSlope = state.depth.biasSlope;
+    setup_.biasClamp = state.depth.biasClamp;
+    if (fb.depthStencil) {
+      setup_.depthBits = depthBits(fb.depthStencil->format());
+      setup_.floatDepth = setup_.depthBits == 32;
+    }
+    setup_.varyingCount = layout_.varyingCount;
+    interp_.varyingCount = layout_.varyingCount;
+    interp_.modes = shaders.table->interpolation.data();
+  }
+
+  void run() {
+    for (uint32_t instance = 0; instance < args_.instanceCount; ++instance) {
+      beginInstance(args_.firstInstance + instance);
+      if (!args_.indexed) {
+        runSegment(0, args_.count);
+        continue;
+      }
+      // Primitive restart splits the index stream into independent runs.
+      const uint32_t restart = pipeline::restartIndex(inputs_.indexType);
+      uint32_t begin = 0;
+      for (uint32_t i = 0; i < args_.count; ++i) {
+        if (state_.primitiveRestart && pipeline::readIndex(inputs_, uint64_t(args_.first) + i) == restart) {
+          runSegment(begin, i - begin);
+          begin = i + 1;
+        }
+      }
+      runSegment(begin, args_.count - begin);
+    }
+  }
+
+ private:
+  void beginInstance(uint32_t instance) {
+    instance_ = instance;
+    primitiveId_ = 0;
+    const size_t stride = size_t(layout_.floatCount);
+    if (!args_.indexed) {
+      shaded_.assign(size_t(args_.count) * stride, 0.0f);
+      slotReady_.assign(args_.count, false);
+      return;
+    }
+    // A direct-mapped cache over the vertex numbers the draw reads when that
+    // range is small, else a hash map from vertex number to slot.
+    const uint64_t range = uint64_t(extent_.maxVertex) - extent_.minVertex + 1;
+    direct_ = range <= uint64_t(args_.count) * 4 + 1024;
+    if (direct_) {
+      shaded_.assign(size_t(range) * stride, 0.0f);
+      slotReady_.assign(size_t(range), false);
+    } else {
+      shaded_.clear();
+      slotReady_.clear();
+      slots_.clear();
+    }
+  }
+
+  // The slot of the shaded vertex at position `pos` of the draw (0..count-1),
+  // shading it on first use. (Slots, not pointers: the hash-map cache grows.)
+  size_t slotAt(uint32_t pos) {
+    uint32_t vertex;
+    size_t slot;
+    if (!args_.indexed) {
+      vertex = args_.first + pos;
+      slot = pos;
+    } else {
+      vertex = uint32_t(int64_t(pipeline::readIndex(inputs_, uint64_t(args_.first) + pos)) + args_.baseVertex);
+      if (direct_) {
+        slot = vertex - extent_.minVertex;
+      } else {
+        auto [it, inserted] = slots_.try_emplace(vertex, slotReady_.size());
+        slot = it->second;
+        if (inserted) {
+          slotReady_.push_back(false);
+          shaded_.resize(shaded_.size() + size_t(layout_.floatCount), 0.0f);
+        }
+      }
+    }
+    if (!slotReady_[slot]) {
+      shadeVertex(vertex, shaded_.data() + slot * size_t(layout_.floatCount));
+      slotReady_[slot] = true;
+    }
+    return slot;
+  }
+
+  void shadeVertex(uint32_t vertex, float* out) {
+    VertexInput<VertexLanes> in;
+    fetcher_.fetch(vertex, instance_, in);
+    VertexOutput<VertexLanes> o;
+    shaders_.table->vertex(shaders_.vertexShader, in, o);
+    ++stats_.verticesShaded;
+    out[0] = o.position.x[0];
+    out[1] = o.position.y[0];
+    out[2] = o.position.z[0];
+    out[3] = o.position.w[0];
+    for (int k = 0; k < layout_.varyingCount; ++k) out[layout_.varyingOffset() + k] = o.varyings[size_t(k)][0];
+    for (int k = 0; k < layout_.clipDistanceCount; ++k) {
+      out[layout_.clipDistanceOffset() + k] = o.clipDistances[size_t(k)][0];
+    }
+    out[layout_.pointSizeOffset()] = o.pointSize[0];
+  }
+
+  void runSegment(uint32_t begin, uint32_t count) {
+    geometry::assemblePrimitives(state_.topology, count, provoking_, [&](const geometry::AssembledPrimitive& p) {
+      size_t slot[3];
+      for (int i = 0; i < p.vertexCount; ++i) slot[i] = slotAt(begin + p.v[i]);
+      const float* v[3];
+      for (int i = 0; i < p.vertexCount; ++i) v[i] = shaded_.data() + slot[i] * size_t(layout_.floatCount);
+      ++stats_.primitivesAssembled;
+      interp_.primitiveId = primitiveId_++;
+      interp_.flat = v[p.provoking] + layout_.varyingOffset();
+      for (int i = 0; i < p.vertexCount; ++i) {
+        if (!finitePosition(v[i])) {
+          ++stats_.primitivesInvalid;
+          return;
+        }
+      }
+      if (p.vertexCount == 3) drawTriangle(v);
+      else if (p.vertexCount == 2) drawLine(v);
+      else drawPoint(v[0]);
+    });
+  }
+
+  void drawTriangle(const float* const v[3]) {
+    if (planes_.outsideCode(v[0]) & planes_.outsideCode(v[1]) & planes_.outsideCode(v[2])) {
+      ++stats_.primitivesRejected;
+      return;
+    }
+    const uint32_t clip = planes_.clipCode(v[0]) | planes_.clipCode(v[1]) | planes_.clipCode(v[2]);
+    if (!clip) {
+      rasterTriangle(v);
+      return;
+    }
+    ++stats_.primitivesClipped;
+    ClipVertex poly[geometry::kMaxClippedVertices]{};
+    ClipVertex scratch[geometry::kMaxClippedVertices];
+    for (int i = 0; i < 3; ++i) std::copy(v[i], v[i] + layout_.floatCount, poly[i].f);
+    const int n = geometry::clipPolygon(planes_, clip, poly, 3, scratch);
+    for (int i = 1; i + 1 < n; ++i) {
+      const float* tri[3] = {poly[0].f, poly[i].f, poly[i + 1].f};
+      rasterTriangle(tri);
+    }
+  }
+
+  void rasterTriangle(const float* const v[3]) {
+    // Only a degenerate cut can leave w <= 0 after clipping; nothing to draw.
+    if (!(v[0][3] > 0.0f && v[1][3] > 0.0f && v[2][3] > 0.0f)) {
+      ++stats_.primitivesCulledArea;
+      return;
+    }
+    setup::TriangleSetup t;
+    switch (setup::setupTriangle(setup_, v, t)) {
+      case setup::SetupResult::CulledFace: ++stats_.primitivesCulledFace; return;
+      case setup::SetupResult::CulledArea: ++stats_.primitivesCulledArea; return;
+      case setup::SetupResult::Ok: break;
+    }
+    ++stats_.primitivesRasterized;
+    raster::rasterizeTriangle(t, interp_, backend_);
+  }
+
+  void drawLine(const float* const v[2]) {
+    if (planes_.outsideCode(v[0]) & planes_.outsideCode(v[1])) {
+      ++stats_.primitivesRejected;
+      return;
+    }
+    ClipVertex a{}, b{};
+    std::copy(v[0], v[0] + layout_.floatCount, a.f);
+    std::copy(v[1], v[1] + layout_.floatCount, b.f);
+    const uint32_t clip = planes_.clipCode(a.f) | planes_.clipCode(b.f);
+    if (clip) {
+      ++stats_.primitivesClipped;
+      if (!geometry::clipLine(planes_, clip, a, b)) return;
+    }
+    if (!(a.f[3] > 0.0f && b.f[3] > 0.0f)) return;
+    raster::LineContext ctx{transform_, rect_, std::max(1, int(std::lround(state_.raster.lineWidth)))};
+    ++stats_.primitivesRasterized;
+    if (!raster::rasterizeLine(ctx, a.f, b.f, interp_, backend_)) ++stats_.primitivesCulledArea;
+  }
+
+  void drawPoint(const float* v) {
+    // Points are clipped by their centre only (OpenGL 4.6, 13.7).
+    if (planes_.outsideCode(v) != 0) {
+      ++stats_.primitivesRejected;
+      return;
+    }
+    float size = state_.raster.pointSize;
+    if (state_.raster.programPointSize) {
+      const float s = v[layout_.pointSizeOffset()];
+      size = std::isfinite(s) ? std::clamp(s, 1.0f, 4096.0f) : 1.0f;
+    }
+    raster::PointContext ctx{transform_, rect_, size};
+    ++stats_.primitivesRasterized;
+    if (!raster::rasterizePoint(ctx, v, interp_, backend_)) ++stats_.primitivesCulledArea;
+  }
+
+  const PipelineState& state_;
+  const VertexInputs& inputs_;
+  const ShaderSet& shaders_;
+  const DrawArgs& args_;
+  const pipeline::DrawExtent extent_;
+  PipelineStats& stats_;
+  geometry::VertexLayoutInfo layout_;
+  Viewport viewport_;
+  setup::ViewportTransform transform_;
+  setup::PixelRect rect_;
+  geometry::VertexFetcher fetcher_;
+  output::FragmentBackend backend_;
+  geometry::ClipPlanes planes_;
+  setup::TriangleSetupContext setup_;
+  raster::InterpolationInfo interp_;
+  ProvokingVertex provoking_ = ProvokingVertex::Last;
+
+  uint32_t instance_ = 0;
+  uint32_t primitiveId_ = 0;
+  bool direct_ = true;
+  std::vector<float> shaded_;
+  std::vector<bool> slotReady_;
+  std::unordered_map<uint32_t, size_t> slots_;
+};
+
+}  // namespace
+
+void Renderer::draw(const Framebuffer& target, const PipelineState& state, const VertexInputs& inputs,
+                    const ShaderSet& shaders, const DrawArgs& args) {
+  const pipeline::DrawExtent extent = pipeline::validateDraw(target, state, inputs, shaders, args);
+  if (args.count == 0 || args.instanceCount == 0) return;
+  DrawContext(target, state, inputs, shaders, args, extent, stats_).run();
+}
+
+}  // namespace tessera

@@ -1,0 +1,154 @@
+#include <tessera/pipeline/resources.hpp>
+
+#include <bit>
+#include <cmath>
+#include <string>
+
+#include <tessera/core/error.hpp>
+
+namespace tessera {
+
+namespace {
+void checkTargetSize(const char* what, int width, int height) {
+  if (width < 1 || height < 1) {
+    throw Error(ErrorCode::InvalidArgument, std::string(what) + ": size " + std::to_string(width) + "x" +
+                                                std::to_string(height) + " is empty (width and height must be >= 1)");
+  }
+  if (width > kMaxTargetSize || height > kMaxTargetSize) {
+    throw Error(ErrorCode::LimitExceeded, std::string(what) + ": size " + std::to_string(width) + "x" +
+                                              std::to_string(height) + " exceeds the limit of " +
+                                              std::to_string(kMaxTargetSize) + " per side");
+  }
+}
+
+// Nearest 8-bit value of c clamped to [0, 1]: floor(255 c + 0.5), so 0.5 -> 128.
+// NaN stores 0 (Direct3D's rule for float -> UNORM conversion).
+uint8_t toUNorm8(float c) {
+  if (!(c > 0.0f)) return 0;
+  if (c >= 1.0f) return 255;
+  return uint8_t(std::floor(c * 255.0f + 0.5f));
+}
+}  // namespace
+
+ColorTarget::ColorTarget(int width, int height, ColorFormat format) : width_(width), height_(height), format_(format) {
+  checkTargetSize("ColorTarget", width, height);
+  if (colorFormatSize(format) == 0) {
+    throw Error(ErrorCode::InvalidArgument, "ColorTarget: invalid format value " + std::to_string(int(format)));
+  }
+  data_.resize(size_t(width) * size_t(height) * colorFormatSize(format));
+}
+
+Vec4f ColorTarget::read(int x, int y) const {
+  const std::byte* p = pixel(x, y);
+  switch (format_) {
+    case ColorFormat::RGBA8_UNorm: {
+      const auto* b = reinterpret_cast<const uint8_t*>(p);
+      return {b[0] / 255.0f, b[1] / 255.0f, b[2] / 255.0f, b[3] / 255.0f};
+    }
+    case ColorFormat::RGBA32_Float: {
+      float f[4];
+      std::memcpy(f, p, 16);
+      return {f[0], f[1], f[2], f[3]};
+    }
+    case ColorFormat::R32_Float: {
+      float f;
+      std::memcpy(&f, p, 4);
+      return {f, 0.0f, 0.0f, 1.0f};
+    }
+  }
+  return {};
+}
+
+void ColorTarget::write(int x, int y, Vec4f c) {
+  std::byte* p = pixel(x, y);
+  switch (format_) {
+    case ColorFormat::RGBA8_UNorm: {
+      const uint8_t b[4] = {toUNorm8(c.x), toUNorm8(c.y), toUNorm8(c.z), toUNorm8(c.w)};
+      std::memcpy(p, b, 4);
+      return;
+    }
+    case ColorFormat::RGBA32_Float: {
+      const float f[4] = {c.x, c.y, c.z, c.w};
+      std::memcpy(p, f, 16);
+      return;
+    }
+    case ColorFormat::R32_Float: std::memcpy(p, &c.x, 4); return;
+  }
+}
+
+void ColorTarget::clear(Vec4f c) {
+  write(0, 0, c);
+  const uint32_t bpp = bytesPerPixel();
+  for (size_t i = bpp; i < data_.size(); i += bpp) std::memcpy(data_.data() + i, data_.data(), bpp);
+}
+
+std::vector<uint8_t> ColorTarget::toRGBA8() const {
+  std::vector<uint8_t> out(size_t(width_) * size_t(height_) * 4);
+  if (format_ == ColorFormat::RGBA8_UNorm) {
+    std::memcpy(out.data(), data_.data(), out.size());
+    return out;
+  }
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      const Vec4f c = read(x, y);
+      uint8_t* o = out.data() + (size_t(y) * size_t(width_) + size_t(x)) * 4;
+      o[0] = toUNorm8(c.x);
+      o[1] = toUNorm8(c.y);
+      o[2] = toUNorm8(c.z);
+      o[3] = toUNorm8(c.w);
+    }
+  }
+  return out;
+}
+
+DepthStencilTarget::DepthStencilTarget(int width, int height, DepthFormat format)
+    : width_(width), height_(height), format_(format) {
+  checkTargetSize("DepthStencilTarget", width, height);
+  if (depthBits(format) == 0) {
+    throw Error(ErrorCode::InvalidArgument, "DepthStencilTarget: invalid format value " + std::to_string(int(format)));
+  }
+  depth_.resize(size_t(width) * size_t(height));
+  if (hasStencil(format)) stencil_.resize(size_t(width) * size_t(height));
+}
+
+uint32_t DepthStencilTarget::encodeDepth(float z) const {
+  // Callers pass z clamped to [0, 1]; NaN is treated as 0.
+  if (!(z > 0.0f)) z = 0.0f;
+  if (z > 1.0f) z = 1.0f;
+  switch (format_) {
+    case DepthFormat::D16_UNorm: return uint32_t(std::floor(double(z) * 65535.0 + 0.5));
+    case DepthFormat::D24_UNorm_S8_UInt: return uint32_t(std::floor(double(z) * 16777215.0 + 0.5));
+    case DepthFormat::D32_Float:
+    case DepthFormat::D32_Float_S8_UInt: return std::bit_cast<uint32_t>(z);
+  }
+  return 0;
+}
+
+float DepthStencilTarget::decodeDepth(uint32_t stored) const {
+  switch (format_) {
+    case DepthFormat::D16_UNorm: return float(double(stored) / 65535.0);
+    case DepthFormat::D24_UNorm_S8_UInt: return float(double(stored) / 16777215.0);
+    case DepthFormat::D32_Float:
+    case DepthFormat::D32_Float_S8_UInt: return std::bit_cast<float>(stored);
+  }
+  return 0.0f;
+}
+
+float DepthStencilTarget::depth(int x, int y) const {
+  return decodeDepth(depth_[size_t(y) * size_t(width_) + size_t(x)]);
+}
+uint8_t DepthStencilTarget::stencil(int x, int y) const {
+  return stencil_.empty() ? 0 : stencil_[size_t(y) * size_t(width_) + size_t(x)];
+}
+
+void DepthStencilTarget::clear(float depth, uint8_t stencil) {
+  clearDepth(depth);
+  clearStencil(stencil);
+}
+void DepthStencilTarget::clearDepth(float depth) {
+  const uint32_t v = encodeDepth(depth);
+  std::fill(depth_.begin(), depth_.end(), v);
+}
+void DepthStencilTarget::clearStencil(uint8_t stencil) { std::fill(stencil_.begin(), stencil_.end(), stencil); }
+
+}  // namespace tessera

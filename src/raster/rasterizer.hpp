@@ -1,0 +1,48 @@
+// Rasterization (S1, S2) for the reference path: triangles, lines and points
+// turned into 2x2 quads of fragments with interpolated inputs, handed to the
+// fragment back end one quad at a time in scan order.
+#pragma once
+
+#include <tessera/pipeline/shader.hpp>
+
+#include "geometry/clip_vertex.hpp"
+#include "output/fragment_backend.hpp"
+#include "setup/triangle_setup.hpp"
+
+namespace tessera::raster {
+
+// What interpolation needs besides the primitive itself.
+struct InterpolationInfo {
+  int varyingCount = 0;
+  const Interpolation* modes = nullptr;
+  const float* flat = nullptr;  // the provoking vertex's varyings
+  uint32_t primitiveId = 0;
+};
+
+void rasterizeTriangle(const setup::TriangleSetup& t, const InterpolationInfo& info, output::FragmentBackend& backend);
+
+struct LineContext {
+  setup::ViewportTransform viewport;
+  setup::PixelRect scissor;
+  int width = 1;  // whole pixels
+};
+// Vertices point at floats in the ClipVertex layout.
+// Aliased lines, x- or y-major: a fragment per column (row) whose centre lies
+// in the half-open span from the first to the second end point, in the row
+// (column) the line crosses there, widened to `width` along the minor axis.
+// Returns false when the line produced no fragments.
+bool rasterizeLine(const LineContext& ctx, const float* a, const float* b,
+                   const InterpolationInfo& info, output::FragmentBackend& backend);
+
+struct PointContext {
+  setup::ViewportTransform viewport;
+  setup::PixelRect scissor;
+  float size = 1;
+};
+// A square of side `size` centred on the vertex; pixels whose centres lie in
+// [x - size/2, x + size/2) x [y - size/2, y + size/2). All varyings are the
+// vertex's; pointCoord runs (0, 0) at the top-left to (1, 1).
+bool rasterizePoint(const PointContext& ctx, const float* v, const InterpolationInfo& info,
+                    output::FragmentBackend& backend);
+
+}  // namespace tessera::raster

@@ -1,0 +1,38 @@
+// The reference triangle rasterizer: every 2x2 quad of the bounding box, edge
+// functions evaluated exactly at each pixel centre. The fast path walks
+// blocks incrementally but computes the same integers, so the same pixels.
+#include "raster/rasterizer.hpp"
+#include "setup/interpolation.hpp"
+
+namespace tessera::raster {
+
+void rasterizeTriangle(const setup::TriangleSetup& t, const InterpolationInfo& info, output::FragmentBackend& backend) {
+  constexpr int64_t kHalf = kSubpixelOne / 2;
+  const setup::PixelRect& r = t.bounds;
+  FragmentInput<FragmentLanes> in;
+  in.frontFacing = t.frontFacing;
+  in.primitiveId = info.primitiveId;
+  for (int qy = r.y0 & ~1; qy < r.y1; qy += 2) {
+    for (int qx = r.x0 & ~1; qx < r.x1; qx += 2) {
+      uint32_t coverage = 0;
+      FragmentLanes l[3];
+      for (int lane = 0; lane < 4; ++lane) {
+        const int px = qx + (lane & 1), py = qy + (lane >> 1);
+        const int64_t cx = int64_t(px) * kSubpixelOne + kHalf, cy = int64_t(py) * kSubpixelOne + kHalf;
+        int64_t e[3];
+        for (int i = 0; i < 3; ++i) {
+          e[i] = t.edge(i, cx, cy);
+          l[i].set(lane, float(e[i]));
+        }
+        const bool inRect = px >= r.x0 && px < r.x1 && py >= r.y0 && py < r.y1;
+        if (inRect && t.covers(e)) coverage |= 1u << lane;
+      }
+      if (!coverage) continue;
+      FragmentLanes z;
+      setup::interpolateTriangle(t, l, info.varyingCount, info.modes, info.flat, in, z);
+      backend.shadeQuad(qx, qy, coverage, in, z);
+    }
+  }
+}
+
+}  // namespace tessera::raster

@@ -1,0 +1,37 @@
+// Attribute interpolation (S2) from edge-function values, over any lane type:
+// the one implementation of the arithmetic that every path shares.
+//
+// With l_i = E_i (the edge opposite vertex i) at a pixel centre, the screen-
+// space barycentrics are l_i / area2. Perspective-correct varyings weight by
+// 1/w: a = sum(l_i a_i / w_i) / sum(l_i / w_i). Depth and 1/w are linear in
+// screen space.
+#pragma once
+
+#include <tessera/pipeline/shader.hpp>
+
+#include "setup/triangle_setup.hpp"
+
+namespace tessera::setup {
+
+template <class F>
+void interpolateTriangle(const TriangleSetup& t, const F l[3], int varyingCount, const Interpolation* modes,
+                         const float* flat, FragmentInput<F>& in, F& z) {
+  const F invArea(t.invArea);
+  const F p0 = l[0] * F(t.invW[0]), p1 = l[1] * F(t.invW[1]), p2 = l[2] * F(t.invW[2]);
+  const F sum = p0 + p1 + p2;
+  const F invSum = F(1.0f) / sum;
+  const F b0 = l[0] * invArea, b1 = l[1] * invArea, b2 = l[2] * invArea;
+  for (int k = 0; k < varyingCount; ++k) {
+    const F a0(t.varyings[0][k]), a1(t.varyings[1][k]), a2(t.varyings[2][k]);
+    switch (modes[k]) {
+      case Interpolation::Smooth: in.varyings[k] = (p0 * a0 + p1 * a1 + p2 * a2) * invSum; break;
+      case Interpolation::NoPerspective: in.varyings[k] = b0 * a0 + b1 * a1 + b2 * a2; break;
+      case Interpolation::Flat: in.varyings[k] = F(flat[k]); break;
+    }
+  }
+  z = b0 * F(t.z[0]) + b1 * F(t.z[1]) + b2 * F(t.z[2]) + F(t.depthBias);
+  in.fragCoord.z = z;
+  in.fragCoord.w = sum * invArea;
+}
+
+}  // namespace tessera::setup

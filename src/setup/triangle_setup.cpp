@@ -1,0 +1,101 @@
+#include "setup/triangle_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tessera::setup {
+
+int64_t toFixed(float v) { return int64_t(std::nearbyint(v * float(kSubpixelOne))); }
+
+namespace {
+// floor(a / 2^kSubpixelBits) and ceil(a / 2^kSubpixelBits); >> is arithmetic in C++20.
+int64_t floorPixels(int64_t a) { return a >> kSubpixelBits; }
+int64_t ceilPixels(int64_t a) { return -((-a) >> kSubpixelBits); }
+
+// The polygon offset of Direct3D / OpenGL: slope * max(|dz/dx|, |dz/dy|) + constant * r.
+float polygonOffset(const TriangleSetupContext& ctx, const TriangleSetup& t) {
+  if (ctx.biasConstant == 0.0f && ctx.biasSlope == 0.0f) return 0.0f;
+  const double a = double(t.area2);
+  const double dx1 = double(t.x[1] - t.x[0]), dy1 = double(t.y[1] - t.y[0]);
+  const double dx2 = double(t.x[2] - t.x[0]), dy2 = double(t.y[2] - t.y[0]);
+  const double dz1 = double(t.z[1]) - t.z[0], dz2 = double(t.z[2]) - t.z[0];
+  // Gradients per pixel: the fixed-point coordinates are in 1/256 pixel.
+  const double dzdx = (dz1 * dy2 - dz2 * dy1) / a * kSubpixelOne;
+  const double dzdy = (dz2 * dx1 - dz1 * dx2) / a * kSubpixelOne;
+  const double m = std::max(std::fabs(dzdx), std::fabs(dzdy));
+  double r;
+  if (ctx.floatDepth) {
+    // 2^(e - 23), e the exponent of the largest |z| of the triangle.
+    const double zmax = std::max({std::fabs(double(t.z[0])), std::fabs(double(t.z[1])), std::fabs(double(t.z[2]))});
+    int e = 0;
+    std::frexp(zmax, &e);  // zmax = f 2^e with f in [0.5, 1)
+    r = zmax > 0.0 ? std::ldexp(1.0, e - 1 - 23) : std::ldexp(1.0, -149);
+  } else {
+    r = std::ldexp(1.0, -ctx.depthBits);
+  }
+  double o = m * ctx.biasSlope + r * ctx.biasConstant;
+  if (ctx.biasClamp > 0.0f) o = std::min(o, double(ctx.biasClamp));
+  if (ctx.biasClamp < 0.0f) o = std::max(o, double(ctx.biasClamp));
+  return float(o);
+}
+}  // namespace
+
+SetupResult setupTriangle(const TriangleSetupContext& ctx, const float* const v[3], TriangleSetup& t) {
+  WindowPosition w[3];
+  for (int i = 0; i < 3; ++i) w[i] = ctx.viewport.apply(v[i]);
+  int64_t x[3], y[3];
+  for (int i = 0; i < 3; ++i) {
+    x[i] = toFixed(w[i].x);
+    y[i] = toFixed(w[i].y);
+  }
+  const int64_t area2 = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+  if (area2 == 0) return SetupResult::CulledArea;
+
+  // Seen in the image, counter-clockwise means area2 < 0 (y points down).
+  const bool counterClockwise = area2 < 0;
+  t.frontFacing = (ctx.frontFace == FrontFace::CounterClockwise) == counterClockwise;
+  switch (ctx.cullMode) {
+    case CullMode::None: break;
+    case CullMode::Front:
+      if (t.frontFacing) return SetupResult::CulledFace;
+      break;
+    case CullMode::Back:
+      if (!t.frontFacing) return SetupResult::CulledFace;
+      break;
+    case CullMode::FrontAndBack: return SetupResult::CulledFace;
+  }
+
+  // Reorder to area2 > 0 by swapping vertices 1 and 2.
+  const int order[3] = {0, counterClockwise ? 2 : 1, counterClockwise ? 1 : 2};
+  for (int i = 0; i < 3; ++i) {
+    const int s = order[i];
+    t.x[i] = x[s];
+    t.y[i] = y[s];
+    t.z[i] = w[s].z;
+    t.invW[i] = w[s].invW;
+    const float* src = v[s] + 4;
+    for (int k = 0; k < ctx.varyingCount; ++k) t.varyings[i][k] = src[k];
+  }
+  t.area2 = counterClockwise ? -area2 : area2;
+  t.invArea = 1.0f / float(t.area2);
+  for (int i = 0; i < 3; ++i) {
+    const int a = i == 2 ? 0 : i + 1, b = i == 0 ? 2 : (i == 1 ? 0 : 1);
+    const int64_t dy = t.y[b] - t.y[a], dx = t.x[b] - t.x[a];
+    t.topLeft[i] = dy < 0 || (dy == 0 && dx > 0);
+  }
+
+  // Pixels px whose centre px * 256 + 128 lies within the bounding box.
+  const int64_t half = kSubpixelOne / 2;
+  const int64_t minX = std::min({t.x[0], t.x[1], t.x[2]}), maxX = std::max({t.x[0], t.x[1], t.x[2]});
+  const int64_t minY = std::min({t.y[0], t.y[1], t.y[2]}), maxY = std::max({t.y[0], t.y[1], t.y[2]});
+  t.bounds.x0 = int(std::max<int64_t>(ceilPixels(minX - half), ctx.scissor.x0));
+  t.bounds.y0 = int(std::max<int64_t>(ceilPixels(minY - half), ctx.scissor.y0));
+  t.bounds.x1 = int(std::min<int64_t>(floorPixels(maxX - half) + 1, ctx.scissor.x1));
+  t.bounds.y1 = int(std::min<int64_t>(floorPixels(maxY - half) + 1, ctx.scissor.y1));
+  if (t.bounds.x0 >= t.bounds.x1 || t.bounds.y0 >= t.bounds.y1) return SetupResult::CulledArea;
+
+  t.depthBias = polygonOffset(ctx, t);
+  return SetupResult::Ok;
+}
+
+}  // namespace tessera::setup

@@ -1,0 +1,80 @@
+// Triangle setup (S1, S3): snapping to sub-pixel fixed point, face and area
+// culling, edge functions with the top-left fill rule, and the per-vertex
+// values that interpolation reads.
+//
+// Fixed point: image-space coordinates with kSubpixelBits (8) fractional bits,
+// held in int64. The guard band bounds |x|, |y| below 2^16 pixels, so values
+// are below 2^24 and an edge function (a difference times a difference, plus
+// another) below 2^51: exact in int64.
+//
+// Orientation: vertices are reordered so that area2 > 0, i.e. clockwise as
+// seen in the image (y down). Edge i is opposite vertex i and runs from
+// vertex i+1 to vertex i+2; inside is E_i > 0. Top-left rule (as the image is
+// seen): a pixel centre exactly on an edge belongs to the triangle when the
+// edge is a top edge (horizontal, the triangle below it) or a left edge.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include <tessera/core/limits.hpp>
+#include <tessera/pipeline/shader.hpp>
+#include <tessera/pipeline/state.hpp>
+
+#include "geometry/clip_vertex.hpp"
+#include "setup/viewport_transform.hpp"
+
+namespace tessera::setup {
+
+// The pixel rectangle primitives may touch: [x0, x1) x [y0, y1), image space.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+struct TriangleSetup {
+  int64_t x[3], y[3];  // fixed-point image coordinates, reordered so that area2 > 0
+  int64_t area2;       // twice the signed area, in fixed-point units squared
+  bool topLeft[3];     // edge i is a top or left edge
+  float z[3];          // window depth
+  float invW[3];       // 1 / clip w
+  std::array<std::array<float, kMaxVaryings>, 3> varyings;
+  float invArea;       // 1 / float(area2)
+  float depthBias;     // polygon offset, added to the interpolated depth
+  bool frontFacing;
+  PixelRect bounds;    // pixels whose centres may be inside, clipped to the scissor
+
+  // E_i at the fixed-point point (px, py).
+  int64_t edge(int i, int64_t px, int64_t py) const {
+    const int a = i == 2 ? 0 : i + 1, b = i == 0 ? 2 : (i == 1 ? 0 : 1);
+    return (x[b] - x[a]) * (py - y[a]) - (y[b] - y[a]) * (px - x[a]);
+  }
+  // Whether the pixel centre with edge values e is covered (top-left rule).
+  bool covers(const int64_t e[3]) const {
+    for (int i = 0; i < 3; ++i) {
+      if (e[i] < 0 || (e[i] == 0 && !topLeft[i])) return false;
+    }
+    return true;
+  }
+};
+
+struct TriangleSetupContext {
+  ViewportTransform viewport;
+  PixelRect scissor;  // target, viewport and scissor rectangles intersected
+  CullMode cullMode = CullMode::None;
+  FrontFace frontFace = FrontFace::CounterClockwise;
+  float biasConstant = 0, biasSlope = 0, biasClamp = 0;
+  int depthBits = 32;         // of the depth target (r of the polygon offset)
+  bool floatDepth = true;
+  int varyingCount = 0;
+};
+
+enum class SetupResult { Ok, CulledFace, CulledArea };
+
+// Sets up the triangle (v0, v1, v2): each points at a vertex in the ClipVertex
+// layout (clip position, then varyings), after clipping.
+SetupResult setupTriangle(const TriangleSetupContext& ctx, const float* const v[3], TriangleSetup& out);
+
+// Fixed-point coordinate for an image-space float coordinate (round to nearest even).
+int64_t toFixed(float v);
+
+}  // namespace tessera::setup

@@ -1,0 +1,114 @@
+// `tessera bench` as a user runs it: the built binary (TESSERA_CLI_PATH), its JSON line, its PNG output
+// and its exit codes.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <tessera/image/image.hpp>
+#include <tessera/image/png.hpp>
+
+namespace {
+
+struct RunResult {
+  int exitCode = -1;
+  std::string out;  // stdout only
+};
+
+RunResult run(const std::string& args) {
+  const std::string command = std::string("'") + TESSERA_CLI_PATH + "' " + args;
+  RunResult result;
+  std::FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  char buffer[4096];
+  size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.out.append(buffer, n);
+  const int status = pclose(pipe);
+  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+// The raw text of `"key":value` in a flat JSON object (a string keeps its quotes); "" when absent.
+std::string field(const std::string& json, const std::string& key) {
+  const std::string quoted = "\"" + key + "\":";
+  const size_t at = json.find(quoted);
+  if (at == std::string::npos) return "";
+  const size_t start = at + quoted.size();
+  size_t end = start;
+  if (json[start] == '"') {
+    end = json.find('"', start + 1);
+    return end == std::string::npos ? "" : json.substr(start, end + 1 - start);
+  }
+  while (end < json.size() && json[end] != ',' && json[end] != '}') ++end;
+  return json.substr(start, end - start);
+}
+
+TEST(CliBench, JsonLineHasGlpeersFields) {
+  const RunResult r = run("bench W1 --frames 1 --warmup 0 --size 64x36 --json 2>/dev/null");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  // One JSON object on one line, nothing else on stdout.
+  ASSERT_FALSE(r.out.empty());
+  EXPECT_EQ(r.out.find('\n'), r.out.size() - 1) << r.out;
+  EXPECT_EQ(r.out.front(), '{');
+  EXPECT_EQ(r.out[r.out.size() - 2], '}');
+  EXPECT_EQ(field(r.out, "workload"), "\"W1\"");
+  EXPECT_EQ(field(r.out, "name"), "\"overdraw-opaque\"");
+  EXPECT_EQ(field(r.out, "unit"), "\"Mfrag/s\"");
+  EXPECT_EQ(field(r.out, "frames"), "1");
+  EXPECT_EQ(field(r.out, "warmup"), "0");
+  EXPECT_EQ(field(r.out, "threads"), "1");
+  EXPECT_EQ(field(r.out, "renderer"), "\"tessera reference\"");
+  for (const char* key : {"median_ms", "min_ms", "max_ms", "throughput"}) {
+    const std::string value = field(r.out, key);
+    ASSERT_FALSE(value.empty()) << key << " missing in " << r.out;
+    EXPECT_GT(std::strtod(value.c_str(), nullptr), 0.0) << key << " in " << r.out;
+  }
+  // One frame: median, min and max are that frame's time.
+  EXPECT_EQ(field(r.out, "median_ms"), field(r.out, "min_ms"));
+  EXPECT_EQ(field(r.out, "median_ms"), field(r.out, "max_ms"));
+}
+
+TEST(CliBench, TableLineAndThreadsRecorded) {
+  const RunResult r = run("bench W2 --frames 2 --warmup 0 --size 32x18 --threads 2 --json 2>/dev/null");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_EQ(field(r.out, "threads"), "2");
+  EXPECT_EQ(field(r.out, "workload"), "\"W2\"");
+
+  const RunResult table = run("bench W1 --frames 1 --warmup 0 --size 32x18 2>/dev/null");
+  ASSERT_EQ(table.exitCode, 0) << table.out;
+  EXPECT_NE(table.out.find("W1 overdraw-opaque   median "), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find(" Mfrag/s\n"), std::string::npos) << table.out;
+}
+
+TEST(CliBench, OutWritesTheLastFrame) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tessera_cli_bench_test";
+  std::filesystem::remove_all(dir);
+  const RunResult r =
+      run("bench W1 --frames 1 --warmup 0 --size 64x36 --json --out '" + dir.string() + "' 2>/dev/null");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const tessera::Image8 image = tessera::readPng((dir / "W1.png").string());
+  ASSERT_EQ(image.width, 64);
+  ASSERT_EQ(image.height, 36);
+  tessera::Image8 expected(64, 36);
+  expected.fill(0, 128, 255, 255);
+  EXPECT_TRUE(image == expected);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliBench, UnknownOrMissingWorkloadsExit2) {
+  EXPECT_EQ(run("bench W9 2>/dev/null").exitCode, 2);
+  EXPECT_EQ(run("bench W3 --frames 1 2>/dev/null").exitCode, 2);
+  EXPECT_EQ(run("bench W5 --frames 1 2>/dev/null").exitCode, 2);
+  // A bad name anywhere in the list stops the run before anything is timed, so nothing is printed.
+  const RunResult mixed = run("bench W1 W9 --frames 1 --size 8x8 --json 2>/dev/null");
+  EXPECT_EQ(mixed.exitCode, 2);
+  EXPECT_EQ(mixed.out, "");
+  EXPECT_EQ(run("bench W1 --size 64 2>/dev/null").exitCode, 2);
+  EXPECT_EQ(run("bench W1 --frames 0 2>/dev/null").exitCode, 2);
+}
+
+}  // namespace

@@ -1,0 +1,133 @@
+// `tessera render`, run as a program: it writes a readable PNG of the requested size (1280x720 demo.png
+// by default), exits 2 and writes nothing for a bad --size or a scene file, and --stats prints counters.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <tessera/image/image.hpp>
+#include <tessera/image/png.hpp>
+
+#ifndef TESSERA_CLI_PATH
+#error "TESSERA_CLI_PATH must name the built tessera program"
+#endif
+
+namespace tessera {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int exitCode = -1;
+  std::string output;  // stdout and stderr together
+};
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// Runs `tessera <args>` in `dir`.
+RunResult run(const fs::path& dir, const std::string& args) {
+  const std::string command = "cd " + quote(dir.string()) + " && " + quote(TESSERA_CLI_PATH) + " " + args + " 2>&1";
+  RunResult result;
+  std::FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) {
+    ADD_FAILURE() << "popen failed: " << command;
+    return result;
+  }
+  char buffer[4096];
+  size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
+  const int status = ::pclose(pipe);
+  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return result;
+}
+
+bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
+class CliRenderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("tessera_cli_render_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  bool folderIsEmpty() const { return fs::is_empty(dir_); }
+
+  fs::path dir_;
+};
+
+TEST_F(CliRenderTest, WritesTheDemoAtTheRequestedSize) {
+  const RunResult r = run(dir_, "render -o " + quote(path("scene.png")) + " --size 200x120");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const Image8 image = readPng(path("scene.png"));
+  EXPECT_EQ(image.width, 200);
+  EXPECT_EQ(image.height, 120);
+  EXPECT_TRUE(contains(r.output, "scene.png")) << r.output;
+}
+
+TEST_F(CliRenderTest, DefaultsToDemoPngAt1280x720) {
+  const RunResult r = run(dir_, "render");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const Image8 image = readPng(path("demo.png"));
+  EXPECT_EQ(image.width, 1280);
+  EXPECT_EQ(image.height, 720);
+}
+
+TEST_F(CliRenderTest, SameArgumentsGiveTheSameFile) {
+  ASSERT_EQ(run(dir_, "render --output a.png --size 96x54").exitCode, 0);
+  ASSERT_EQ(run(dir_, "render --output b.png --size 96x54").exitCode, 0);
+  EXPECT_EQ(readPng(path("a.png")), readPng(path("b.png")));
+}
+
+TEST_F(CliRenderTest, StatsPrintsPipelineCounters) {
+  const RunResult r = run(dir_, "render -o s.png --size 64x36 --stats");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "vertices_shaded ")) << r.output;
+  EXPECT_TRUE(contains(r.output, "fragments_shaded ")) << r.output;
+  EXPECT_TRUE(contains(r.output, "primitives_clipped ")) << r.output;
+}
+
+TEST_F(CliRenderTest, BadSizeExitsTwoNamingTheValueAndWritesNothing) {
+  for (const std::string size : {"0x0", "abc", "100000x10", "640x", "x480", "-5x10", "12x34x56", "16385x16", ""}) {
+    const RunResult r = run(dir_, "render -o out.png --size=" + quote(size));  // = keeps "-5x10" a value
+    EXPECT_EQ(r.exitCode, 2) << "--size '" << size << "': " << r.output;
+    EXPECT_TRUE(contains(r.output, "'" + size + "'")) << "--size '" << size << "': " << r.output;
+    EXPECT_TRUE(folderIsEmpty()) << "--size '" << size << "' wrote a file";
+  }
+}
+
+TEST_F(CliRenderTest, LargestSideIsAccepted) {
+  const RunResult r = run(dir_, "render -o tall.png --size 1x16384");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const Image8 image = readPng(path("tall.png"));
+  EXPECT_EQ(image.width, 1);
+  EXPECT_EQ(image.height, 16384);
+}
+
+TEST_F(CliRenderTest, SceneFilesAreNotSupportedYet) {
+  const RunResult r = run(dir_, "render scene.gltf -o out.png");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "scene files are not supported yet (issue 5)")) << r.output;
+  EXPECT_TRUE(folderIsEmpty());
+}
+
+TEST_F(CliRenderTest, UnwritableOutputExitsTwo) {
+  const RunResult r = run(dir_, "render -o " + quote(path("missing/folder/out.png")) + " --size 32x18");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_TRUE(folderIsEmpty());
+}
+
+}  // namespace
+}  // namespace tessera

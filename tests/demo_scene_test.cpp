@@ -1,0 +1,220 @@
+// The demo meshes (closed, outward counter-clockwise, unit normals) and the demo scene: deterministic,
+// and each feature it shows (depth test, blending with depth writes off, near-plane clipping, the sky)
+// visible at known pixels, so that a pipeline regression changes a checked value.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <set>
+#include <string>
+
+#include <tessera/core/error.hpp>
+#include <tessera/math/vec.hpp>
+#include <tessera/pipeline/resources.hpp>
+#include <tessera/pipeline/stats.hpp>
+
+#include "demo/demo_scene.hpp"
+#include "demo/meshes.hpp"
+
+namespace tessera::demo {
+namespace {
+
+// ---- meshes ---------------------------------------------------------------------------------------------
+
+// Every triangle's geometric normal (counter-clockwise) agrees with its vertex normals, and points away
+// from `centre` for convex meshes; indices in range; normals unit length.
+void expectOutwardCounterClockwise(const Mesh& mesh, const std::string& name, bool convex) {
+  ASSERT_FALSE(mesh.indices.empty()) << name;
+  ASSERT_EQ(mesh.indices.size() % 3, 0u) << name;
+  for (const MeshVertex& v : mesh.vertices) {
+    EXPECT_NEAR(length(v.normal), 1.0f, 1e-5f) << name;
+  }
+  for (size_t t = 0; t < mesh.indices.size(); t += 3) {
+    const uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
+    ASSERT_LT(i0, mesh.vertices.size()) << name;
+    ASSERT_LT(i1, mesh.vertices.size()) << name;
+    ASSERT_LT(i2, mesh.vertices.size()) << name;
+    const MeshVertex &a = mesh.vertices[i0], &b = mesh.vertices[i1], &c = mesh.vertices[i2];
+    const Vec3f geometric = cross(b.position - a.position, c.position - a.position);
+    ASSERT_GT(length(geometric), 0.0f) << name << ": degenerate triangle " << t / 3;
+    const Vec3f vertexNormals = a.normal + b.normal + c.normal;
+    EXPECT_GT(dot(geometric, vertexNormals), 0.0f) << name << ": triangle " << t / 3 << " is clockwise";
+    if (convex) {
+      const Vec3f centroid = (a.position + b.position + c.position) / 3.0f;
+      EXPECT_GT(dot(geometric, centroid), 0.0f) << name << ": triangle " << t / 3 << " faces inwards";
+    }
+  }
+}
+
+TEST(DemoMeshes, SphereIsOutwardCounterClockwiseWithoutPoleSlivers) {
+  const Mesh sphere = makeUvSphere(2.0f, 16, 8);
+  expectOutwardCounterClockwise(sphere, "sphere", true);
+  // 16 x 8 cells, less one triangle per cell in the two pole rings.
+  EXPECT_EQ(sphere.triangleCount(), 16u * 8u * 2u - 2u * 16u);
+  for (const MeshVertex& v : sphere.vertices) EXPECT_NEAR(length(v.position), 2.0f, 1e-5f);
+}
+
+TEST(DemoMeshes, BoxIsOutwardCounterClockwise) {
+  const Mesh box = makeBox({1.0f, 2.0f, 3.0f});
+  expectOutwardCounterClockwise(box, "box", true);
+  EXPECT_EQ(box.vertices.size(), 24u);
+  EXPECT_EQ(box.triangleCount(), 12u);
+}
+
+TEST(DemoMeshes, PlaneFacesUp) {
+  const Mesh plane = makePlane(4.0f, 2.0f, 4, 2);
+  expectOutwardCounterClockwise(plane, "plane", false);
+  EXPECT_EQ(plane.triangleCount(), 16u);
+  for (size_t t = 0; t < plane.indices.size(); t += 3) {
+    const Vec3f a = plane.vertices[plane.indices[t]].position, b = plane.vertices[plane.indices[t + 1]].position,
+                c = plane.vertices[plane.indices[t + 2]].position;
+    EXPECT_GT(cross(b - a, c - a).y, 0.0f);
+  }
+}
+
+TEST(DemoMeshes, TorusIsOutwardCounterClockwise) {
+  const Mesh torus = makeTorus(1.0f, 0.25f, 24, 12);
+  expectOutwardCounterClockwise(torus, "torus", false);
+  EXPECT_EQ(torus.triangleCount(), 24u * 12u * 2u);
+  // Outward from the tube: the normal points away from the tube's centre circle.
+  for (const MeshVertex& v : torus.vertices) {
+    const float r = std::sqrt(v.position.x * v.position.x + v.position.z * v.position.z);
+    const Vec3f tubeCentre{v.position.x / r, 0.0f, v.position.z / r};
+    EXPECT_GT(dot(v.position - tubeCentre, v.normal), 0.0f);
+  }
+}
+
+TEST(DemoMeshes, RejectsTooFewSegments) {
+  EXPECT_THROW(makeUvSphere(1.0f, 2, 8), Error);
+  EXPECT_THROW(makeTorus(1.0f, 0.2f, 3, 2), Error);
+  EXPECT_THROW(makePlane(1.0f, 1.0f, 0, 1), Error);
+}
+
+// ---- the scene -------------------------------------------------------------------------------------------
+
+constexpr int kWidth = 320;
+constexpr int kHeight = 180;
+
+struct Rendered {
+  ColorTarget color{kWidth, kHeight};
+  DepthStencilTarget depth{kWidth, kHeight};
+  PipelineStats stats;
+
+  explicit Rendered(const DemoSceneParts& parts = {}) { renderDemoScene(color, depth, parts, &stats); }
+
+  std::array<int, 4> rgba(Vec2i p) const {
+    const auto* px = reinterpret_cast<const uint8_t*>(color.pixel(p.x, p.y));
+    return {px[0], px[1], px[2], px[3]};
+  }
+};
+
+int distance(const std::array<int, 4>& a, const std::array<int, 4>& b) {
+  int d = 0;
+  for (int i = 0; i < 3; ++i) d = std::max(d, std::abs(a[size_t(i)] - b[size_t(i)]));
+  return d;
+}
+
+std::string show(const std::array<int, 4>& c) {
+  return "(" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) + ", " +
+         std::to_string(c[3]) + ")";
+}
+
+class DemoSceneTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    full_ = new Rendered();
+    opaqueOnly_ = new Rendered(DemoSceneParts{true, true, false});
+  }
+  static void TearDownTestSuite() {
+    delete full_;
+    delete opaqueOnly_;
+  }
+  static Rendered* full_;
+  static Rendered* opaqueOnly_;
+  const DemoProbes probes_ = demoProbes(kWidth, kHeight);
+};
+Rendered* DemoSceneTest::full_ = nullptr;
+Rendered* DemoSceneTest::opaqueOnly_ = nullptr;
+
+TEST_F(DemoSceneTest, RendersTheSameBitsTwice) {
+  const Rendered again;
+  ASSERT_EQ(again.color.bytes().size(), full_->color.bytes().size());
+  EXPECT_TRUE(std::equal(again.color.bytes().begin(), again.color.bytes().end(), full_->color.bytes().begin()));
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) ASSERT_EQ(again.depth.depth(x, y), full_->depth.depth(x, y)) << x << ", " << y;
+  }
+}
+
+TEST_F(DemoSceneTest, IsOpaqueAndRichInColour) {
+  std::set<uint32_t> colours;
+  const auto bytes = full_->color.toRGBA8();
+  for (size_t i = 0; i < bytes.size(); i += 4) {
+    ASSERT_EQ(bytes[i + 3], 255) << "pixel " << i / 4 << " is not opaque";
+    colours.insert(uint32_t(bytes[i]) << 16 | uint32_t(bytes[i + 1]) << 8 | bytes[i + 2]);
+  }
+  EXPECT_GT(colours.size(), 2000u);
+}
+
+TEST_F(DemoSceneTest, SkyIsBlueAndHasNoDepth) {
+  const auto sky = full_->rgba(probes_.sky);
+  EXPECT_GT(sky[2], sky[0] + 30) << show(sky);
+  EXPECT_EQ(full_->depth.depth(probes_.sky.x, probes_.sky.y), 1.0f);
+}
+
+TEST_F(DemoSceneTest, OpaqueSphereIsRedAndInFrontOfTheFloor) {
+  const auto red = full_->rgba(probes_.opaqueSphere);
+  EXPECT_GT(red[0], red[1] + 60) << show(red);
+  EXPECT_GT(red[0], red[2] + 60) << show(red);
+  EXPECT_LT(full_->depth.depth(probes_.opaqueSphere.x, probes_.opaqueSphere.y), 1.0f);
+}
+
+// The blue box is drawn after the red sphere in front of it: only the depth test keeps it hidden.
+TEST_F(DemoSceneTest, DepthTestKeepsTheNearerSphereInFront) {
+  const auto c = full_->rgba(probes_.occludedByNear);
+  EXPECT_GT(c[0], c[2] + 40) << "expected the red sphere, got " << show(c);
+}
+
+// The glass sphere blends over what is behind it: it changes the pixel, lets the background's colour
+// through (red behind it in one place, the slab in another), and writes no depth.
+TEST_F(DemoSceneTest, TranslucentGlassBlendsWithoutWritingDepth) {
+  for (const Vec2i p : {probes_.glassOverOpaque, probes_.glassOverFloor}) {
+    const auto with = full_->rgba(p), without = opaqueOnly_->rgba(p);
+    EXPECT_GT(distance(with, without), 8) << "glass adds nothing at " << p.x << ", " << p.y << ": " << show(with);
+    EXPECT_EQ(full_->depth.depth(p.x, p.y), opaqueOnly_->depth.depth(p.x, p.y)) << "glass wrote depth";
+  }
+  const auto overRed = full_->rgba(probes_.glassOverOpaque), overFloor = full_->rgba(probes_.glassOverFloor);
+  EXPECT_GT(overRed[0] - overRed[2], overFloor[0] - overFloor[2] + 40)
+      << "red does not show through the glass: " << show(overRed) << " vs " << show(overFloor);
+}
+
+// The near plane cuts the slab: below the cut the slab's inside (back faces) shows as a dark red
+// cross-section; if clipping dropped or mangled the slab there, the sky or garbage would show.
+TEST_F(DemoSceneTest, NearPlaneCutsTheSlabOpen) {
+  const Vec2i cut = probes_.nearCut;
+  for (int dx = 0; dx < 12; ++dx) {
+    const auto c = full_->rgba({cut.x + dx, cut.y});
+    EXPECT_GT(c[0], c[2] + 25) << "not the cross-section at " << cut.x + dx << ", " << cut.y << ": " << show(c);
+    EXPECT_LT(full_->depth.depth(cut.x + dx, cut.y), 1.0f);
+  }
+  const auto floor = full_->rgba(probes_.floor);
+  EXPECT_LT(std::abs(floor[0] - floor[2]), 60) << "the slab's top should be grey: " << show(floor);
+  EXPECT_GT(full_->stats.primitivesClipped, 0u);
+}
+
+TEST_F(DemoSceneTest, ReportsStatistics) {
+  EXPECT_GT(full_->stats.verticesShaded, 1000u);
+  EXPECT_GT(full_->stats.fragmentsShaded, uint64_t(kWidth) * kHeight);  // the sky alone covers every pixel
+  EXPECT_GT(full_->stats.depthFailed, 0u);
+  EXPECT_GT(full_->stats.primitivesCulledFace, 0u);
+}
+
+TEST(DemoScene, RejectsMismatchedTargets) {
+  ColorTarget color(64, 32);
+  DepthStencilTarget depth(32, 32);
+  EXPECT_THROW(renderDemoScene(color, depth), Error);
+}
+
+}  // namespace
+}  // namespace tessera::demo
