@@ -1,6 +1,5 @@
 // `tessera diff`, run as a program: exit codes 0 (within thresholds),
 // 1 (a threshold exceeded, and which), 2 (bad input), and what it prints.
-#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -8,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include <tessera/image/image.hpp>
 #include <tessera/image/png.hpp>
@@ -56,7 +57,8 @@ class CliDiffTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("tessera_cli_diff_" + std::to_string(::getpid()) + "_" + info->name());
+    dir_ =
+        fs::temp_directory_path() / ("tessera_cli_diff_" + std::to_string(::getpid()) + "_" + info->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     // a: 2x1 grey; b: the same with one channel of one pixel off by 10.

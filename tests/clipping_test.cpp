@@ -3,14 +3,14 @@
 // and Direct3D's [0, w] depth range. Pixel sets are compared against analytic
 // expectations; pixels whose centre is within a small margin of a cut are
 // skipped where the cut is computed in floating point (the margin is named).
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include <tessera/tessera.hpp>
 
@@ -44,8 +44,8 @@ Vec2d ndcToImage(double x, double y) { return {(x + 1) * 0.5 * kSize, (1 - y) * 
 
 // Compares `got` with the pixels whose centre has margin(centre) > 0, ignoring
 // pixels with |margin| < tolerance. Returns the number of pixels compared.
-int expectCoverage(const std::vector<uint8_t>& got, const std::function<double(Vec2d)>& margin, double tolerance,
-                   const std::string& what) {
+int expectCoverage(const std::vector<uint8_t>& got, const std::function<double(Vec2d)>& margin,
+                   double tolerance, const std::string& what) {
   int compared = 0, bad = 0;
   std::string where;
   for (int y = 0; y < kSize; ++y)
@@ -54,7 +54,8 @@ int expectCoverage(const std::vector<uint8_t>& got, const std::function<double(V
       if (std::abs(m) < tolerance) continue;
       ++compared;
       if ((m > 0) != (got[size_t(y) * kSize + x] != 0)) {
-        if (bad++ < 12) where += std::to_string(x) + "," + std::to_string(y) + (m > 0 ? "(missing) " : "(extra) ");
+        if (bad++ < 12)
+          where += std::to_string(x) + "," + std::to_string(y) + (m > 0 ? "(missing) " : "(extra) ");
       }
     }
   EXPECT_EQ(bad, 0) << what << ": " << where;
@@ -90,10 +91,10 @@ TEST_P(ClippingTest, TrianglesCrossingEachSidePlaneWithinTheGuardBandCoverExactl
   // Vertices on the 1/256 grid (image space) with one corner 3 viewports beyond each side:
   // the guard band takes them unclipped, so the fill rule applies exactly.
   const std::vector<std::vector<Vec2d>> tris = {
-      {{-150.25, 20.5}, {40.75, 5.25}, {30.5, 50.125}},   // left
-      {{210.5, 40.5}, {20.25, 10.75}, {25.5, 60.25}},     // right
-      {{30.5, -170.75}, {10.25, 40.5}, {55.125, 30.5}},   // top
-      {{33.5, 230.25}, {5.5, 20.5}, {60.75, 12.25}},      // bottom
+      {{-150.25, 20.5}, {40.75, 5.25}, {30.5, 50.125}},  // left
+      {{210.5, 40.5}, {20.25, 10.75}, {25.5, 60.25}},    // right
+      {{30.5, -170.75}, {10.25, 40.5}, {55.125, 30.5}},  // top
+      {{33.5, 230.25}, {5.5, 20.5}, {60.75, 12.25}},     // bottom
   };
   for (const auto& tri : tris) {
     Target t;
@@ -124,8 +125,9 @@ TEST_P(ClippingTest, TrianglesCrossingEachSidePlaneFarBeyondTheGuardBandCoverThe
       image.push_back(ndcToImage(float(p.x), float(p.y)));
     }
     drawWhite(t, stateFor(GetParam()), clip);
-    const int n = expectCoverage(test::redMask(t.color), [&](Vec2d p) { return triangleMargin(image[0], image[1], image[2], p); },
-                                 1e-3, "far vertex");
+    const int n = expectCoverage(
+        test::redMask(t.color), [&](Vec2d p) { return triangleMargin(image[0], image[1], image[2], p); },
+        1e-3, "far vertex");
     EXPECT_GT(n, kSize * kSize - 4 * kSize);  // the margin skips at most a few pixels per edge
   }
 }
@@ -158,50 +160,53 @@ TEST_P(ClippingTest, NearAndFarPlanesCutAtTheColumnsTheConventionsDepthRangeGive
 }
 
 TEST_P(ClippingTest, TriangleCrossingSeveralPlanesAtOnceCoversTheAnalyticRegion) {
-  // Crosses left, right, top, bottom and the near plane (z varies with y and x).
+  // Vertices beyond the left, right, top and bottom planes; z = zNear + 0.3 x + 0.5 y (w = 1),
+  // so the near plane cuts the screen along 0.3 x + 0.5 y = 0 and the far plane nowhere.
   const Convention c = GetParam();
   const double zNear = c == Convention::OpenGL ? -1.0 : 0.0;
-  struct V {
-    double x, y, z;
-  };
-  const V v[3] = {{-5, 3, -2.5}, {4, 4, 0.5}, {0.5, -6, 0.4}};
+  auto zAt = [&](double x, double y) { return zNear + 0.3 * x + 0.5 * y; };
+  const Ndc v[3] = {{-5, 3}, {4, 4}, {0.5, -6}};
   Target t;
   std::vector<Vec4f> clip;
   std::vector<Vec2d> image;
   for (const auto& p : v) {
-    clip.push_back({float(p.x), float(p.y), float(p.z), 1.0f});
+    clip.push_back({float(p.x), float(p.y), float(zAt(p.x, p.y)), 1.0f});
     image.push_back(ndcToImage(p.x, p.y));
   }
   drawWhite(t, stateFor(c), clip);
-  // z at a pixel: the plane through the three (x, y, z) points (w = 1 everywhere).
-  const double ax = v[1].x - v[0].x, ay = v[1].y - v[0].y, az = v[1].z - v[0].z;
-  const double bx = v[2].x - v[0].x, by = v[2].y - v[0].y, bz = v[2].z - v[0].z;
-  const double nx = ay * bz - az * by, ny = az * bx - ax * bz, nz = ax * by - ay * bx;
-  auto zAt = [&](double x, double y) { return v[0].z - (nx * (x - v[0].x) + ny * (y - v[0].y)) / nz; };
   auto margin = [&](Vec2d p) {
     const double x = p.x / (0.5 * kSize) - 1, y = 1 - p.y / (0.5 * kSize);
     const double z = zAt(x, y);
-    // z margin converted to pixels through its screen gradient (|dz/dpx| = |grad| / 32).
-    const double grad = std::sqrt(nx * nx + ny * ny) / std::abs(nz) / (0.5 * kSize);
+    // z margin in pixels through its screen gradient, |(0.3, 0.5)| / 32 per pixel.
+    const double grad = std::sqrt(0.3 * 0.3 + 0.5 * 0.5) / (0.5 * kSize);
     return std::min({triangleMargin(image[0], image[1], image[2], p), (z - zNear) / grad, (1 - z) / grad});
   };
   const int n = expectCoverage(test::redMask(t.color), margin, 1e-3, "several planes");
   int covered = 0;
   for (uint8_t m : test::redMask(t.color)) covered += m;
-  EXPECT_GT(covered, 100);  // the near plane cuts through the middle: part covered,
-  EXPECT_LT(covered, n);    // part not
+  EXPECT_GT(covered, kSize * kSize / 4);      // the near plane cuts through the middle: part covered,
+  EXPECT_LT(covered, n - kSize * kSize / 4);  // part not
+  EXPECT_GT(n, kSize * kSize - 2 * kSize);
 }
 
 // A ground plane y = -0.5 seen by a camera at the origin looking down -z (f = 1, near 1,
-// far 1000). The quad extends to z = +10 behind the eye (w = -10). On screen it covers
-// rows from its far edge (depth 100: image y = 64 * (1 + 0.5 / 100) = 64.32) down to the
-// near clip line (depth 1: image y = 96): centres 64.5 .. 95.5, rows 64..95, every column.
+// far 1000). The quad, x in [-200, 200], extends to z = +10 behind the eye (w = -10). On
+// screen it covers rows from its far edge (depth 128: image y = 64 * (1 + 0.5 / 128) = 64.25)
+// down to the near clip line (depth 1: image y = 96): centres 64.5 .. 95.5, rows 64..95, and
+// every column (x = +-200 is at ndc x +-1.56 at depth 128). Every vertex, including those the
+// near plane creates, lands on the 1/256 sub-pixel grid and inside the guard band, so
+// snapping moves nothing and the analytic values hold to float precision.
 TEST_P(ClippingTest, GroundPlaneBehindTheEyeRendersExactlyTheVisibleRowsWithCorrectVaryings) {
   constexpr int kGround = 128;
-  const double n = 1, f = 1000, A = -(f + n) / (f - n), B = -2 * f * n / (f - n);
-  auto project = [&](double x, double y, double z) { return Vec4f{float(x), float(y), float(A * z + B), float(-z)}; };
-  const std::vector<Vec4f> q = {project(-1000, -0.5, 10), project(1000, -0.5, 10), project(1000, -0.5, -100),
-                                project(-1000, -0.5, -100)};
+  // Each convention's perspective matrix: OpenGL maps depth n..f to z in [-w, w], Direct3D to [0, w].
+  const bool gl = GetParam() == Convention::OpenGL;
+  const double n = 1, f = 1000;
+  const double A = gl ? -(f + n) / (f - n) : f / (n - f), B = gl ? -2 * f * n / (f - n) : n * f / (n - f);
+  auto project = [&](double x, double y, double z) {
+    return Vec4f{float(x), float(y), float(A * z + B), float(-z)};
+  };
+  const std::vector<Vec4f> q = {project(-200, -0.5, 10), project(200, -0.5, 10), project(200, -0.5, -128),
+                                project(-200, -0.5, -128)};
   const std::vector<Vec4f> clip = {q[0], q[1], q[2], q[0], q[2], q[3]};
   ColorTarget color(kGround, kGround, ColorFormat::RGBA32_Float);
   color.clear({0, 0, 0, 0});
@@ -248,12 +253,11 @@ TEST_P(ClippingTest, OutputStaysInsideASmallViewportEvenForGuardBandAndFarClippe
 
 struct ClipDistanceVs {
   static constexpr int kVaryingCount = 0;
-  template <class F>
-  void operator()(const VertexInput<F>& in, VertexOutput<F>& out) const {
+  template <class F> void operator()(const VertexInput<F>& in, VertexOutput<F>& out) const {
     const Vec4<F>& p = in.attributes[0];
     out.position = p;
     out.clipDistances[0] = p.x - F(0.3f) * p.w;  // keep ndc x >= 0.3
-    out.clipDistances[1] = F(-1.0f);              // would remove everything if enabled
+    out.clipDistances[1] = F(-1.0f);             // would remove everything if enabled
     out.clipDistances[3] = p.y + F(0.5f) * p.w;  // keep ndc y >= -0.5
   }
 };
@@ -283,9 +287,13 @@ TEST_P(ClippingTest, NonFiniteVerticesDropTheirTrianglesAndHugeOnesStayFinite) {
   std::vector<Vec4f> clip = {
       // A vertex at x = 1e30: a strip between ndc y = -0.5 and 0.5 right of ndc x = 0, i.e.
       // columns 32..63, rows 16..47 (all its edges lie on pixel boundaries).
-      {0, -0.5f, 0, 1}, {0, 0.5f, 0, 1}, {1e30f, 0, 0, 1},
+      {0, -0.5f, 0, 1},
+      {0, 0.5f, 0, 1},
+      {1e30f, 0, 0, 1},
       // An ordinary triangle in the top-left quarter.
-      {-0.875f, 0.875f, 0, 1}, {-0.125f, 0.875f, 0, 1}, {-0.875f, 0.125f, 0, 1},
+      {-0.875f, 0.875f, 0, 1},
+      {-0.125f, 0.875f, 0, 1},
+      {-0.875f, 0.125f, 0, 1},
   };
   const std::vector<Vec4f> bad = {{nan, 0, 0, 1}, {0, inf, 0, 1}, {-inf, 0, 0, 1}, {0, 0, nan, 1},
                                   {0, 0, 0, nan}, {0, 0, 0, inf}, {0, 0, inf, 1}};
@@ -296,7 +304,8 @@ TEST_P(ClippingTest, NonFiniteVerticesDropTheirTrianglesAndHugeOnesStayFinite) {
   Renderer r;
   test::drawTriangleList(r, t.fb, stateFor(GetParam()), bindShaders(vs, fs), clip);
   EXPECT_EQ(r.stats().primitivesInvalid, bad.size());
-  const std::vector<Vec2d> ordinary = {ndcToImage(-0.875, 0.875), ndcToImage(-0.125, 0.875), ndcToImage(-0.875, 0.125)};
+  const std::vector<Vec2d> ordinary = {ndcToImage(-0.875, 0.875), ndcToImage(-0.125, 0.875),
+                                       ndcToImage(-0.875, 0.125)};
   const auto ordinaryMask = test::referenceMask(kSize, kSize, ordinary);
   for (int y = 0; y < kSize; ++y)
     for (int x = 0; x < kSize; ++x) {
@@ -308,16 +317,14 @@ TEST_P(ClippingTest, NonFiniteVerticesDropTheirTrianglesAndHugeOnesStayFinite) {
 // varying = 3x - 2y + 5z + 7w of the clip position; outputs (varying, fragCoord.z, fragCoord.w, 1).
 struct LinearClipVaryingVs {
   static constexpr int kVaryingCount = 1;
-  template <class F>
-  void operator()(const VertexInput<F>& in, VertexOutput<F>& out) const {
+  template <class F> void operator()(const VertexInput<F>& in, VertexOutput<F>& out) const {
     const Vec4<F>& p = in.attributes[0];
     out.position = p;
     out.varyings[0] = F(3.0f) * p.x - F(2.0f) * p.y + F(5.0f) * p.z + F(7.0f) * p.w;
   }
 };
 struct VaryingAndFragCoordFs {
-  template <class F>
-  void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
+  template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
     out.colors[0] = Vec4<F>(in.varyings[0], in.fragCoord.z, in.fragCoord.w, F(1.0f));
   }
 };
@@ -348,15 +355,19 @@ TEST_P(ClippingTest, VaryingsAtTheNearCutMatchTheLinearFunctionOfClipPosition) {
       const double want = 3 * ndcX * w - 2 * ndcY * w + 5 * ndcZ * w + 7 * w;
       // 1e-4 relative: float interpolation of the varying, of 1/w and of z.
       ASSERT_NEAR(got.x, want, 1e-4 * std::max(1.0, std::abs(want))) << "pixel " << x << "," << y;
-      ASSERT_GE(ndcZ, c == Convention::OpenGL ? -1 - 1e-5 : -1e-5) << "pixel " << x << "," << y << " in front of near";
+      ASSERT_GE(ndcZ, c == Convention::OpenGL ? -1 - 1e-5 : -1e-5)
+          << "pixel " << x << "," << y << " in front of near";
     }
   // Vertex 0 lies in front of the near plane (z < -w in OpenGL, z < 0 in Direct3D): part is cut.
   EXPECT_GT(covered, 50);
   EXPECT_GT(r.stats().primitivesClipped, 0u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Conventions, ClippingTest, ::testing::Values(Convention::OpenGL, Convention::Direct3D),
-                         [](const ::testing::TestParamInfo<Convention>& info) { return test::name(info.param); });
+INSTANTIATE_TEST_SUITE_P(Conventions, ClippingTest,
+                         ::testing::Values(Convention::OpenGL, Convention::Direct3D),
+                         [](const ::testing::TestParamInfo<Convention>& info) {
+                           return test::name(info.param);
+                         });
 
 }  // namespace
 }  // namespace tessera

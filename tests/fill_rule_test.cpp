@@ -2,11 +2,11 @@
 // conventions: pixel centres exactly on a shared edge belong to exactly one of
 // the two triangles, the one for which the edge is a top edge (horizontal, the
 // triangle below it) or a left edge (the triangle to its right).
-#include <gtest/gtest.h>
-
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include <tessera/tessera.hpp>
 
@@ -74,10 +74,13 @@ TEST_P(FillRuleTest, CentresOnASharedVerticalEdgeBelongToTheTriangleOnItsRight) 
   const Hits h = drawPair(GetParam().convention, GetParam().reversed, left, right);
   for (int y = 1; y <= 11; ++y) {
     EXPECT_EQ(h.a[y * kSize + 4], 0) << "row " << y << ": the left triangle owns a centre of its right edge";
-    EXPECT_EQ(h.b[y * kSize + 4], 1) << "row " << y << ": the right triangle misses a centre of its left edge";
+    EXPECT_EQ(h.b[y * kSize + 4], 1) << "row " << y
+                                     << ": the right triangle misses a centre of its left edge";
   }
-  EXPECT_EQ(h.a, test::referenceMask(kSize, kSize, left)) << test::maskDiff(h.a, test::referenceMask(kSize, kSize, left), kSize);
-  EXPECT_EQ(h.b, test::referenceMask(kSize, kSize, right)) << test::maskDiff(h.b, test::referenceMask(kSize, kSize, right), kSize);
+  EXPECT_EQ(h.a, test::referenceMask(kSize, kSize, left))
+      << test::maskDiff(h.a, test::referenceMask(kSize, kSize, left), kSize);
+  EXPECT_EQ(h.b, test::referenceMask(kSize, kSize, right))
+      << test::maskDiff(h.b, test::referenceMask(kSize, kSize, right), kSize);
 }
 
 TEST_P(FillRuleTest, CentresOnASharedHorizontalEdgeBelongToTheTriangleBelowIt) {
@@ -86,11 +89,15 @@ TEST_P(FillRuleTest, CentresOnASharedHorizontalEdgeBelongToTheTriangleBelowIt) {
   const std::vector<Vec2d> below{{1.25, 6.5}, {12.75, 6.5}, {7.0, 12.0}};
   const Hits h = drawPair(GetParam().convention, GetParam().reversed, above, below);
   for (int x = 1; x <= 12; ++x) {
-    EXPECT_EQ(h.a[6 * kSize + x], 0) << "column " << x << ": the triangle above owns a centre of its bottom edge";
-    EXPECT_EQ(h.b[6 * kSize + x], 1) << "column " << x << ": the triangle below misses a centre of its top edge";
+    EXPECT_EQ(h.a[6 * kSize + x], 0) << "column " << x
+                                     << ": the triangle above owns a centre of its bottom edge";
+    EXPECT_EQ(h.b[6 * kSize + x], 1) << "column " << x
+                                     << ": the triangle below misses a centre of its top edge";
   }
-  EXPECT_EQ(h.a, test::referenceMask(kSize, kSize, above)) << test::maskDiff(h.a, test::referenceMask(kSize, kSize, above), kSize);
-  EXPECT_EQ(h.b, test::referenceMask(kSize, kSize, below)) << test::maskDiff(h.b, test::referenceMask(kSize, kSize, below), kSize);
+  EXPECT_EQ(h.a, test::referenceMask(kSize, kSize, above))
+      << test::maskDiff(h.a, test::referenceMask(kSize, kSize, above), kSize);
+  EXPECT_EQ(h.b, test::referenceMask(kSize, kSize, below))
+      << test::maskDiff(h.b, test::referenceMask(kSize, kSize, below), kSize);
 }
 
 TEST_P(FillRuleTest, SquareSplitAlongTheMainDiagonalGivesTheDiagonalToTheUpperRightHalf) {
@@ -126,18 +133,21 @@ TEST_P(FillRuleTest, UnitSquareSplitThroughItsPixelCentreCoversThatPixelOnceFrom
   const Hits h = drawPair(GetParam().convention, GetParam().reversed, upperLeft, lowerRight);
   std::vector<uint8_t> only55(kSize * kSize);
   only55[5 * kSize + 5] = 1;
-  EXPECT_EQ(h.a, std::vector<uint8_t>(kSize * kSize)) << test::maskDiff(h.a, std::vector<uint8_t>(kSize * kSize), kSize);
+  EXPECT_EQ(h.a, std::vector<uint8_t>(kSize * kSize))
+      << test::maskDiff(h.a, std::vector<uint8_t>(kSize * kSize), kSize);
   EXPECT_EQ(h.b, only55) << test::maskDiff(h.b, only55, kSize);
 }
 
 TEST_P(FillRuleTest, SubPixelTriangleAroundACentreCoversExactlyThatPixel) {
   const std::vector<Vec2d> tiny{{5.125, 5.125}, {5.875, 5.25}, {5.375, 5.875}};
-  const std::vector<Vec2d> elsewhere{{10.125, 10.125}, {10.375, 10.125}, {10.125, 10.375}};  // no centre inside
+  const std::vector<Vec2d> elsewhere{
+      {10.125, 10.125}, {10.375, 10.125}, {10.125, 10.375}};  // no centre inside
   const Hits h = drawPair(GetParam().convention, GetParam().reversed, tiny, elsewhere);
   std::vector<uint8_t> only55(kSize * kSize);
   only55[5 * kSize + 5] = 1;
   EXPECT_EQ(h.a, only55) << test::maskDiff(h.a, only55, kSize);
-  EXPECT_EQ(h.b, std::vector<uint8_t>(kSize * kSize)) << test::maskDiff(h.b, std::vector<uint8_t>(kSize * kSize), kSize);
+  EXPECT_EQ(h.b, std::vector<uint8_t>(kSize * kSize))
+      << test::maskDiff(h.b, std::vector<uint8_t>(kSize * kSize), kSize);
 }
 
 TEST_P(FillRuleTest, TrianglesWithAllVerticesOnCentresCoverTheirTopLeftClosedInterior) {
@@ -170,14 +180,16 @@ TEST_P(FillRuleTest, RandomQuarterPixelTrianglesMatchTheReferenceRule) {
     for (int v = 0; v < 3; ++v) tri.push_back({next(kSize * 4 + 1) / 4.0, next(kSize * 4 + 1) / 4.0});
     const Hits h = drawPair(GetParam().convention, GetParam().reversed, tri, none);
     const auto want = test::referenceMask(kSize, kSize, tri);
-    ASSERT_EQ(h.a, want) << "triangle (" << tri[0].x << "," << tri[0].y << ") (" << tri[1].x << "," << tri[1].y
-                         << ") (" << tri[2].x << "," << tri[2].y << "): " << test::maskDiff(h.a, want, kSize);
+    ASSERT_EQ(h.a, want) << "triangle (" << tri[0].x << "," << tri[0].y << ") (" << tri[1].x << ","
+                         << tri[1].y << ") (" << tri[2].x << "," << tri[2].y
+                         << "): " << test::maskDiff(h.a, want, kSize);
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(ConventionsAndWindings, FillRuleTest,
                          ::testing::Values(Case{Convention::OpenGL, false}, Case{Convention::OpenGL, true},
-                                           Case{Convention::Direct3D, false}, Case{Convention::Direct3D, true}),
+                                           Case{Convention::Direct3D, false},
+                                           Case{Convention::Direct3D, true}),
                          [](const ::testing::TestParamInfo<Case>& info) {
                            return std::string(test::name(info.param.convention)) +
                                   (info.param.reversed ? "Reversed" : "AsGiven");

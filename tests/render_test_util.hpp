@@ -3,8 +3,6 @@
 // (fixed point, top-left rule) to compare rasterized pixel sets against.
 #pragma once
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -12,39 +10,34 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include <tessera/tessera.hpp>
 
 namespace tessera::test {
 
 // Attribute 0 is the clip position; attributes 1, 2, ... are copied into the
 // varyings, four floats each (varying i = attribute 1 + i / 4, component i % 4).
-template <int kVaryings = 0>
-struct PassThroughVs {
+template <int kVaryings = 0> struct PassThroughVs {
   static constexpr int kVaryingCount = kVaryings;
-  template <class F>
-  void operator()(const VertexInput<F>& in, VertexOutput<F>& out) const {
+  template <class F> void operator()(const VertexInput<F>& in, VertexOutput<F>& out) const {
     out.position = in.attributes[0];
     for (int i = 0; i < kVaryings; ++i) out.varyings[i] = in.attributes[1 + i / 4][i % 4];
   }
 };
 
-template <class F>
-Vec4<F> broadcast(const Vec4f& c) {
-  return Vec4<F>(F(c.x), F(c.y), F(c.z), F(c.w));
-}
+template <class F> Vec4<F> broadcast(const Vec4f& c) { return Vec4<F>(F(c.x), F(c.y), F(c.z), F(c.w)); }
 
 struct ConstantColorFs {
   Vec4f color{1.0f, 1.0f, 1.0f, 1.0f};
-  template <class F>
-  void operator()(const FragmentInput<F>&, FragmentOutput<F>& out) const {
+  template <class F> void operator()(const FragmentInput<F>&, FragmentOutput<F>& out) const {
     out.colors[0] = broadcast<F>(color);
   }
 };
 
 // Colour = varyings 0..3 (needs a vertex shader with at least 4 varyings).
 struct VaryingColorFs {
-  template <class F>
-  void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
+  template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
     out.colors[0] = Vec4<F>(in.varyings[0], in.varyings[1], in.varyings[2], in.varyings[3]);
   }
 };
@@ -161,7 +154,8 @@ inline bool referenceCovers(Vec2d a, Vec2d b, Vec2d c, int px, int py) {
     std::swap(x[1], x[2]);
     std::swap(y[1], y[2]);
   }
-  const int64_t sx = int64_t(px) * kSubpixelOne + kSubpixelOne / 2, sy = int64_t(py) * kSubpixelOne + kSubpixelOne / 2;
+  const int64_t sx = int64_t(px) * kSubpixelOne + kSubpixelOne / 2,
+                sy = int64_t(py) * kSubpixelOne + kSubpixelOne / 2;
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3;
     const int64_t dx = x[j] - x[i], dy = y[j] - y[i];

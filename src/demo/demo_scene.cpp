@@ -24,12 +24,13 @@ constexpr double kPi = std::numbers::pi;
 
 // ---- the scene, in world units (metres), y up, the slab's top at y = 0 ----------------------------------
 
-// The camera sits low over the slab with a deep near plane: the near rectangle reaches below y = 0, so
-// the near plane cuts the slab inside the view (see nearCutRow()).
-constexpr Vec3d kEye{0.35, 0.42, 5.6};
-constexpr Vec3d kTarget{-0.1, 0.0, 0.0};
-constexpr double kFovY = 50.0 * kPi / 180.0;
-constexpr double kNear = 1.0;
+// The camera sits low (0.85) over the slab, pitched ~10 degrees down, with a deep near plane (1.7): the
+// near rectangle's bottom edge lies below y = 0, so the near plane cuts the slab inside the view and
+// the bottom ~10% of the image shows the cut (demoProbes() computes the row).
+constexpr Vec3d kEye{0.4, 0.85, 6.4};
+constexpr Vec3d kTarget{-0.1, -0.45, -1.0};
+constexpr double kFovY = 45.0 * kPi / 180.0;
+constexpr double kNear = 1.7;
 constexpr double kFar = 250.0;
 
 constexpr float kSlabHalfSize = 100.0f;  // far beyond the fog, so its edge never shows
@@ -45,12 +46,12 @@ struct Object {
   int shininess = 48;  // Blinn-Phong exponent
   float alpha = 1.0f;  // < 1: translucent, drawn in the blended pass
   Pattern pattern = Pattern::Plain;
-  Vec3d centre{};  // for sorting and shadow casting
+  Vec3d centre{};           // for sorting and shadow casting
   float castRadius = 0.0f;  // > 0: casts a soft sun shadow and contact occlusion as a sphere of this radius
 };
 
 // Shadow and occlusion casters: spheres standing in for the opaque objects (the torus as a ring of them).
-constexpr int kMaxCasters = 24;
+constexpr int kMaxCasters = 32;
 struct Caster {
   Vec3f centre;
   float radius;
@@ -89,12 +90,6 @@ template <class F> F powInt(F x, int n) {
     x = x * x;
   }
   return result;
-}
-
-// Fog transmittance ~ e^-x for x >= 0 as 1 / (1 + x + x^2/2 + x^3/6): the reciprocal of e^x's Taylor
-// polynomial, which stays in (0, 1] and falls monotonically, which is all fog needs.
-template <class F> F fogTransmittance(F x) {
-  return F(1.0f) / (F(1.0f) + x * (F(1.0f) + x * (F(0.5f) + x * F(1.0f / 6.0f))));
 }
 
 // ---- shaders -----------------------------------------------------------------------------------------
@@ -170,7 +165,7 @@ struct LitFS {
     Vec3<F> base = splat<F>(albedo);
     if (pattern == Pattern::Checker) {
       const F c = filteredChecker(in, p.x, p.z);
-      base = mix(splat<F>({0.60f, 0.58f, 0.54f}), splat<F>({0.22f, 0.22f, 0.23f}), c);
+      base = mix(splat<F>({0.46f, 0.44f, 0.41f}), splat<F>({0.15f, 0.15f, 0.16f}), c);
     }
 
     // Casters: soft sun shadow (the penumbra widens with distance from the caster) and an analytic
@@ -203,7 +198,7 @@ struct LitFS {
     const Vec3<F> toPoint = splat<F>(l.pointPosition) - p;
     const F pointD2 = dot(toPoint, toPoint);
     const Vec3<F> pointDir = toPoint / simd::sqrt(pointD2);
-    const F attenuation = F(1.0f) / (F(1.0f) + F(1.6f) * pointD2);
+    const F attenuation = F(1.0f) / (F(1.0f) + F(0.5f) * pointD2);
     const F pointDiffuse = simd::max(dot(n, pointDir), F(0.0f));
     const Vec3<F> pointHalf = normalize(pointDir + v);
     const F pointFacing = simd::select(pointDiffuse > F(0.0f), F(1.0f), F(0.0f));
@@ -229,14 +224,14 @@ struct LitFS {
     }
 
     // Exponential fog towards the horizon colour, so the far slab melts into the sky.
-    const F fog = fogTransmittance(F(l.fogDensity) * eyeDistance);
+    const F fog = exp(-F(l.fogDensity) * eyeDistance);
     colour = mix(splat<F>(l.fogColour), colour, fog);
     out.colors[0] = Vec4<F>(encode(colour), a);
   }
 };
 
-// Sky: a full-screen triangle, drawn first without the depth test. Varyings 0-1: NDC x, y, from which the fragment shader
-// rebuilds the view ray.
+// Sky: a full-screen triangle, drawn first without the depth test. Varyings 0-1: NDC x, y, from which the
+// fragment shader rebuilds the view ray.
 struct SkyVS {
   static constexpr int kVaryingCount = 2;
   template <class F> void operator()(const VertexInput<F>& in, VertexOutput<F>& out) const {
@@ -248,15 +243,19 @@ struct SkyVS {
 };
 
 struct SkyFS {
-  Vec3f forward, right, up;  // camera basis, right and up scaled by the half-extents of the view at distance 1
+  Vec3f forward, right,
+      up;  // camera basis, right and up scaled by the half-extents of the view at distance 1
   Vec3f sunDirection;
   Vec3f horizon, zenith, sunColour;
 
   template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
-    const Vec3<F> ray = normalize(splat<F>(forward) + splat<F>(right) * in.varyings[0] + splat<F>(up) * in.varyings[1]);
+    const Vec3<F> ray =
+        normalize(splat<F>(forward) + splat<F>(right) * in.varyings[0] + splat<F>(up) * in.varyings[1]);
     const F elevation = simd::max(ray.y, F(0.0f));
-    // sqrt bends the gradient so that the pale band hugs the horizon.
-    Vec3<F> c = mix(splat<F>(horizon), splat<F>(zenith), simd::sqrt(elevation));
+    // sqrt bends the gradient so that the pale band hugs the horizon; the view reaches only ~15 degrees
+    // up, so the ramp is steepened to show the deep blue there.
+    const F t = simd::min(simd::sqrt(elevation) * F(1.6f), F(1.0f));
+    Vec3<F> c = mix(splat<F>(horizon), splat<F>(zenith), t);
     const F s = simd::max(dot(ray, splat<F>(sunDirection)), F(0.0f));
     const F glow = powInt(s, 24) * F(0.35f) + powInt(s, 600) * F(2.0f);
     c = c + splat<F>(sunColour) * glow;
@@ -305,12 +304,12 @@ struct Scene {
 };
 
 // Named positions, shared with demoProbes().
-constexpr Vec3d kRedSphere{-1.15, 0.75, -0.7};
+constexpr Vec3d kRedSphere{-1.2, 0.75, 0.3};
 constexpr double kRedRadius = 0.75;
-constexpr Vec3d kBlueBox{-2.3, 0.6, -2.8};
-constexpr Vec3d kGlassSphere{-0.35, 0.5, 0.9};
+constexpr Vec3d kBlueBox{-2.4, 0.6, -1.6};
+constexpr Vec3d kGlassSphere{-0.1, 0.5, 2.9};
 constexpr double kGlassRadius = 0.5;
-constexpr Vec3d kPointLight{0.55, 1.45, 0.6};
+constexpr Vec3d kPointLight{1.0, 1.7, 2.3};
 
 Object sphereObject(const Mesh& mesh, const Vec3d& centre, double radius, Vec3f albedo) {
   Object o{&mesh, translate(centre) * scale(radius), albedo};
@@ -333,22 +332,30 @@ void buildScene(Scene& s) {
   slab.pattern = Pattern::Checker;
   s.opaque.push_back(slab);
   {
-    Object red = sphereObject(s.sphere, kRedSphere, kRedRadius, {0.72f, 0.06f, 0.04f});
+    Object red = sphereObject(s.sphere, kRedSphere, kRedRadius, {0.85f, 0.04f, 0.03f});
     red.specular = 0.6f;
     red.shininess = 64;
     s.opaque.push_back(red);
   }
   s.opaque.push_back(boxObject(s.cube, kBlueBox, {0.6, 0.6, 0.6}, 28.0, {0.10f, 0.20f, 0.50f}));
   {
-    const Vec3d centre{1.25, 0.76, -1.9};
+    const Vec3d centre{1.3, 0.76, -0.8};
     Object gold{&s.torus, placed(centre, -35.0, 90.0), {0.85f, 0.55f, 0.12f}, 0.9f, 96};
     gold.centre = centre;
     s.opaque.push_back(gold);
   }
-  s.opaque.push_back(sphereObject(s.sphere, {2.45, 0.42, -0.35}, 0.42, {0.10f, 0.45f, 0.18f}));
-  s.opaque.push_back(boxObject(s.cube, {3.3, 1.2, -4.8}, {0.45, 1.2, 0.45}, 18.0, {0.70f, 0.66f, 0.58f}));
-  s.opaque.push_back(sphereObject(s.sphere, {-4.2, 1.1, -8.5}, 1.1, {0.35f, 0.12f, 0.45f}));
-  s.opaque.push_back(boxObject(s.cube, {0.55, 0.18, 0.05}, {0.32, 0.18, 0.32}, -12.0, {0.75f, 0.72f, 0.68f}));
+  s.opaque.push_back(sphereObject(s.sphere, {2.4, 0.42, 0.6}, 0.42, {0.10f, 0.45f, 0.18f}));
+  s.opaque.push_back(boxObject(s.cube, {3.3, 1.2, -3.6}, {0.45, 1.2, 0.45}, 18.0, {0.70f, 0.66f, 0.58f}));
+  s.opaque.push_back(sphereObject(s.sphere, {-4.2, 1.1, -7.0}, 1.1, {0.35f, 0.12f, 0.45f}));
+  s.opaque.push_back(boxObject(s.cube, {0.55, 0.18, 1.0}, {0.32, 0.18, 0.32}, -12.0, {0.75f, 0.72f, 0.68f}));
+  {
+    // A small torus lying flat in the foreground, and a shiny ball beside it.
+    const Vec3d centre{0.95, 0.09, 4.15};
+    Object ring{&s.torus, translate(centre) * rotateY(0.4) * scale(0.45), {0.05f, 0.45f, 0.50f}, 0.7f, 64};
+    ring.centre = centre;
+    s.opaque.push_back(ring);
+  }
+  s.opaque.push_back(sphereObject(s.sphere, {-0.9, 0.25, 4.3}, 0.25, {0.85f, 0.40f, 0.05f}));
   {
     Object bulb{&s.bulb, translate(kPointLight) * scale(0.07), {1.0f, 0.85f, 0.6f}};
     bulb.pattern = Pattern::Emissive;
@@ -365,14 +372,15 @@ void buildScene(Scene& s) {
     s.translucent.push_back(glass);
   }
   {
-    const Vec3d centre{1.75, 0.55, 0.35};
-    Object pane{&s.cube, placed(centre, -24.0) * scale(Vec3d{0.6, 0.55, 0.04}), {1.0f, 0.45f, 0.08f}, 0.5f, 64};
+    const Vec3d centre{1.75, 0.57, 1.3};  // clear of the floor: no z-fighting under blending
+    Object pane{
+        &s.cube, placed(centre, -24.0) * scale(Vec3d{0.6, 0.55, 0.04}), {1.0f, 0.45f, 0.08f}, 0.5f, 64};
     pane.alpha = 0.5f;
     pane.centre = centre;
     s.translucent.push_back(pane);
   }
   {
-    const Vec3d centre{-0.2, 0.5, -3.6};
+    const Vec3d centre{-0.2, 0.52, -2.4};
     Object violet{&s.cube, placed(centre, 45.0) * scale(0.5), {0.55f, 0.25f, 0.85f}, 0.5f, 64};
     violet.alpha = 0.45f;
     violet.centre = centre;
@@ -381,26 +389,28 @@ void buildScene(Scene& s) {
 
   Lighting& l = s.lighting;
   l.eye = Vec3f(kEye);
-  l.sunDirection = Vec3f(normalize(Vec3d{-0.55, 0.62, 0.45}));
-  l.sunColour = {1.15f, 1.05f, 0.90f};
+  l.sunDirection = Vec3f(normalize(Vec3d{-0.7, 0.55, -0.45}));
+  l.sunColour = {1.30f, 1.18f, 1.00f};
   l.pointPosition = Vec3f(kPointLight);
-  l.pointColour = {1.6f, 1.1f, 0.6f};
-  l.skyAmbient = {0.20f, 0.26f, 0.36f};
-  l.groundAmbient = {0.09f, 0.08f, 0.07f};
+  l.pointColour = {1.7f, 1.2f, 0.65f};
+  l.skyAmbient = {0.16f, 0.20f, 0.30f};
+  l.groundAmbient = {0.07f, 0.06f, 0.05f};
   l.fogColour = {0.66f, 0.72f, 0.80f};
-  l.fogDensity = 0.028f;
+  l.fogDensity = 0.018f;
   for (size_t i = 0; i < s.opaque.size(); ++i) {
     const Object& o = s.opaque[i];
     if (o.castRadius > 0.0f && l.casterCount < kMaxCasters) {
       l.casters[size_t(l.casterCount++)] = {Vec3f(o.centre), o.castRadius, int(i)};
     }
     if (o.mesh == &s.torus) {
-      // The ring as ten spheres of the tube radius, placed along the torus' own circle.
-      for (int k = 0; k < 10 && l.casterCount < kMaxCasters; ++k) {
-        const double a = 2.0 * kPi * k / 10.0;
+      // The ring as eight spheres of the tube radius, placed along the torus' own circle.
+      for (int k = 0; k < 8 && l.casterCount < kMaxCasters; ++k) {
+        const double a = 2.0 * kPi * k / 8.0;
         const Vec3d local{0.55 * tessera::cos(a), 0.0, -0.55 * tessera::sin(a)};
         const Vec3d world = transformPoint(o.model, local);
-        l.casters[size_t(l.casterCount++)] = {Vec3f(world), 0.2f, int(i)};
+        const double tube =
+            length(transformPoint(o.model, Vec3d{0.0, 0.2, 0.0}) - transformPoint(o.model, Vec3d{}));
+        l.casters[size_t(l.casterCount++)] = {Vec3f(world), float(tube), int(i)};
       }
     }
   }
@@ -428,7 +438,8 @@ void renderDemoScene(ColorTarget& color, DepthStencilTarget& depth, const DemoSc
   if (color.width() != depth.width() || color.height() != depth.height()) {
     throw Error(ErrorCode::Mismatch, "demo scene: colour target is " + std::to_string(color.width()) + "x" +
                                          std::to_string(color.height()) + " but depth target is " +
-                                         std::to_string(depth.width()) + "x" + std::to_string(depth.height()));
+                                         std::to_string(depth.width()) + "x" +
+                                         std::to_string(depth.height()));
   }
   const Camera camera = makeCamera(color.width(), color.height());
   Scene scene;
@@ -456,8 +467,9 @@ void renderDemoScene(ColorTarget& color, DepthStencilTarget& depth, const DemoSc
     const Vec3d right = normalize(cross(forward, Vec3d{0.0, 1.0, 0.0}));
     const Vec3d up = cross(right, forward);
     SkyVS vs;
-    SkyFS fs{Vec3f(forward),          Vec3f(right * (tanHalf * camera.aspect)), Vec3f(up * tanHalf),
-             lighting.sunDirection,   lighting.fogColour,                       {0.16f, 0.33f, 0.70f},
+    SkyFS fs{Vec3f(forward),      Vec3f(right * (tanHalf * camera.aspect)),
+             Vec3f(up * tanHalf), lighting.sunDirection,
+             lighting.fogColour,  {0.16f, 0.33f, 0.70f},
              {1.0f, 0.85f, 0.6f}};
     DrawArgs args;
     args.count = 3;
@@ -509,8 +521,24 @@ void renderDemoScene(ColorTarget& color, DepthStencilTarget& depth, const DemoSc
 DemoProbes demoProbes(int width, int height) {
   const Camera camera = makeCamera(width, height);
   const auto at = [&](const Vec3d& p) { return project(camera, width, height, p); };
+  // A sphere's outline on screen: centre and (vertical) radius in pixels.
+  struct Disc {
+    double x, y, r;
+    Vec2i point(double dx, double dy) const {
+      return {int(std::floor(x + dx * r)), int(std::floor(y + dy * r))};
+    }
+  };
+  const auto disc = [&](const Vec3d& centre, double radius) {
+    const Vec2i c = at(centre), top = at(centre + Vec3d{0.0, radius, 0.0});
+    return Disc{double(c.x), double(c.y), double(c.y - top.y)};
+  };
+  const auto towards = [](const Disc& from, double x, double y) {
+    const double dx = x - from.x, dy = y - from.y, len = std::sqrt(dx * dx + dy * dy);
+    return Vec2<double>{dx / len, dy / len};
+  };
+
   DemoProbes probes;
-  probes.sky = at(kEye + Vec3d{-0.6, 3.2, -10.0});
+  probes.sky = {int(0.12 * width), int(0.08 * height)};  // left of the bulb, above the purple sphere
   probes.floor = at(Vec3d{0.9, 0.0, 2.6});
   // Where the floor plane y = 0 meets the near plane, in NDC y: points kEye + n f + s n tan(fov/2) u.
   const Vec3d forward = normalize(kTarget - kEye);
@@ -520,25 +548,19 @@ DemoProbes demoProbes(int width, int height) {
   const double cutNdcY = -(kEye.y + kNear * forward.y) / (kNear * tanHalf * up.y);
   const double cutRow = (0.5 - 0.5 * cutNdcY) * double(height);
   probes.nearCut = {width / 2, int(std::floor(0.5 * (cutRow + double(height))))};
-  // The red sphere's left flank, away from the glass sphere.
-  probes.opaqueSphere = at(kRedSphere + Vec3d{-0.5 * kRedRadius, 0.2, 0.5});
-  // Towards the blue box from the red sphere's centre, inside the sphere's outline.
-  {
-    const Vec2i red = at(kRedSphere), box = at(kBlueBox);
-    const Vec2i rim = at(kRedSphere + Vec3d{0.0, kRedRadius, 0.0});
-    const double radius = double(red.y - rim.y);
-    const double dx = box.x - red.x, dy = box.y - red.y, len = std::sqrt(dx * dx + dy * dy);
-    probes.occludedByNear = {int(red.x + dx / len * 0.75 * radius), int(red.y + dy / len * 0.75 * radius)};
-  }
-  // The glass sphere towards the red one, and down to the right, where only the slab is behind it.
-  {
-    const Vec2i glass = at(kGlassSphere), red = at(kRedSphere);
-    const Vec2i rim = at(kGlassSphere + Vec3d{0.0, kGlassRadius, 0.0});
-    const double radius = double(glass.y - rim.y);
-    const double dx = red.x - glass.x, dy = red.y - glass.y, len = std::sqrt(dx * dx + dy * dy);
-    probes.glassOverOpaque = {int(glass.x + dx / len * 0.6 * radius), int(glass.y + dy / len * 0.6 * radius)};
-    probes.glassOverFloor = {int(glass.x + 0.45 * radius), int(glass.y + 0.45 * radius)};
-  }
+
+  const Disc red = disc(kRedSphere, kRedRadius), glass = disc(kGlassSphere, kGlassRadius);
+  const Vec2i box = at(kBlueBox);
+  // The red sphere on the side away from the glass; and towards the blue box behind it (also clear of
+  // the glass, which sits to the lower right).
+  const Vec2<double> awayFromGlass = towards(glass, red.x, red.y);
+  probes.opaqueSphere = red.point(0.6 * awayFromGlass.x, 0.6 * awayFromGlass.y);
+  const Vec2<double> toBox = towards(red, box.x, box.y);
+  probes.occludedByNear = red.point(0.7 * toBox.x, 0.7 * toBox.y);
+  // The glass towards the red sphere (inside both outlines), and its lower part, where only the slab
+  // is behind it.
+  probes.glassOverOpaque = glass.point(0.6 * awayFromGlass.x, 0.6 * awayFromGlass.y);
+  probes.glassOverFloor = glass.point(-0.1, 0.6);
   return probes;
 }
 

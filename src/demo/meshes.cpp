@@ -12,8 +12,8 @@ namespace {
 
 void requireAtLeast(int value, int minimum, const char* what) {
   if (value < minimum) {
-    throw Error(ErrorCode::InvalidArgument,
-                std::string(what) + " is " + std::to_string(value) + ", must be at least " + std::to_string(minimum));
+    throw Error(ErrorCode::InvalidArgument, std::string(what) + " is " + std::to_string(value) +
+                                                ", must be at least " + std::to_string(minimum));
   }
 }
 
@@ -52,7 +52,8 @@ Mesh makeUvSphere(float radius, int segments, int rings) {
     const double phi = std::numbers::pi * double(i) / double(rings);
     for (int j = 0; j <= segments; ++j) {
       const double theta = 2.0 * std::numbers::pi * double(j) / double(segments);
-      const Vec3f n = vec3(tessera::sin(phi) * tessera::cos(theta), tessera::cos(phi), -tessera::sin(phi) * tessera::sin(theta));
+      const Vec3f n = vec3(tessera::sin(phi) * tessera::cos(theta), tessera::cos(phi),
+                           -tessera::sin(phi) * tessera::sin(theta));
       mesh.vertices.push_back({n * radius, n, {float(j) / float(segments), float(i) / float(rings)}});
     }
   }
@@ -116,8 +117,10 @@ Mesh makeTorus(float majorRadius, float minorRadius, int majorSegments, int mino
     for (int j = 0; j <= minorSegments; ++j) {
       const double phi = 2.0 * std::numbers::pi * double(j) / double(minorSegments);
       const double ring = double(majorRadius) + double(minorRadius) * tessera::cos(phi);
-      const Vec3f p = vec3(ring * tessera::cos(theta), double(minorRadius) * tessera::sin(phi), -ring * tessera::sin(theta));
-      const Vec3f n = vec3(tessera::cos(phi) * tessera::cos(theta), tessera::sin(phi), -tessera::cos(phi) * tessera::sin(theta));
+      const Vec3f p = vec3(ring * tessera::cos(theta), double(minorRadius) * tessera::sin(phi),
+                           -ring * tessera::sin(theta));
+      const Vec3f n = vec3(tessera::cos(phi) * tessera::cos(theta), tessera::sin(phi),
+                           -tessera::cos(phi) * tessera::sin(theta));
       mesh.vertices.push_back({p, n, {float(i) / float(majorSegments), float(j) / float(minorSegments)}});
     }
   }

@@ -51,11 +51,14 @@ VertexFetcher::VertexFetcher(const VertexInputs& inputs) {
   }
 }
 
-void VertexFetcher::fetch(uint32_t vertexIndex, uint32_t instanceIndex, VertexInput<VertexLanes>& out) const {
+void VertexFetcher::fetch(uint32_t vertexIndex, uint32_t instanceIndex, uint32_t firstInstance,
+                          VertexInput<VertexLanes>& out) const {
   for (auto& a : out.attributes) a = Vec4<VertexLanes>(0.0f, 0.0f, 0.0f, 1.0f);
   for (int i = 0; i < attributeCount_; ++i) {
     const Attribute& a = attributes_[i];
-    const uint64_t element = a.rate == VertexRate::PerVertex ? vertexIndex : instanceIndex / a.divisor;
+    const uint64_t element = a.rate == VertexRate::PerVertex
+                                 ? vertexIndex
+                                 : uint64_t(firstInstance) + (instanceIndex - firstInstance) / a.divisor;
     const Vec4f v = decodeAttribute(a.format, a.base + element * a.stride + a.offset);
     out.attributes[a.location] = Vec4<VertexLanes>(v.x, v.y, v.z, v.w);
   }

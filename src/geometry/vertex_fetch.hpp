@@ -18,7 +18,10 @@ class VertexFetcher {
   // `inputs` must have been validated (validate.hpp): every read is in bounds.
   explicit VertexFetcher(const VertexInputs& inputs);
 
-  void fetch(uint32_t vertexIndex, uint32_t instanceIndex, VertexInput<VertexLanes>& out) const;
+  // instanceIndex counts from firstInstance (Vulkan's InstanceIndex). A
+  // per-instance attribute reads element firstInstance + (instanceIndex -
+  // firstInstance) / divisor, as Vulkan and OpenGL's base instance specify.
+  void fetch(uint32_t vertexIndex, uint32_t instanceIndex, uint32_t firstInstance, VertexInput<VertexLanes>& out) const;
 
  private:
   struct Attribute {

@@ -1,11 +1,11 @@
-#include <tessera/core/error.hpp>
-#include <tessera/image/diff.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <string>
+
+#include <tessera/core/error.hpp>
+#include <tessera/image/diff.hpp>
 
 namespace tessera {
 namespace {
@@ -58,7 +58,8 @@ std::array<uint8_t, 4> heatMapColour(int error) {
   error = std::min(error, 255);
   // t in (0, 1]: 1 -> 0.125, 15 -> 0.5, 255 -> 1. Four linear segments between the stops.
   const double t = std::log2(1.0 + error) / 8.0;
-  static constexpr uint8_t kStops[5][3] = {{0, 0, 255}, {0, 255, 255}, {0, 255, 0}, {255, 255, 0}, {255, 0, 0}};
+  static constexpr uint8_t kStops[5][3] = {
+      {0, 0, 255}, {0, 255, 255}, {0, 255, 0}, {255, 255, 0}, {255, 0, 0}};
   const double pos = t * 4.0;
   const int segment = std::min(static_cast<int>(pos), 3);
   const double f = pos - segment;
@@ -77,7 +78,8 @@ Image8 diffHeatMap(const Image8& a, const Image8& b) {
   Image8 map(a.width, a.height);
   for (size_t i = 0; i < a.rgba.size(); i += 4) {
     int pixelMax = 0;
-    for (size_t c = 0; c < 4; ++c) pixelMax = std::max(pixelMax, std::abs(int{a.rgba[i + c]} - int{b.rgba[i + c]}));
+    for (size_t c = 0; c < 4; ++c)
+      pixelMax = std::max(pixelMax, std::abs(int{a.rgba[i + c]} - int{b.rgba[i + c]}));
     std::copy_n(ramp[static_cast<size_t>(pixelMax)].data(), 4, map.rgba.data() + i);
   }
   return map;

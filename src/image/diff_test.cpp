@@ -1,9 +1,9 @@
 // compareImages / diffHeatMap against values worked out by hand.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <set>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include <tessera/core/error.hpp>
 #include <tessera/image/diff.hpp>
@@ -130,7 +130,9 @@ TEST(HeatMap, BlackWhereEqualRampElsewhere) {
   const Image8 map = diffHeatMap(a, b);
   ASSERT_EQ(map.width, 4);
   ASSERT_EQ(map.height, 1);
-  auto colour = [&](int x) { return std::array<uint8_t, 4>{map.at(x, 0)[0], map.at(x, 0)[1], map.at(x, 0)[2], map.at(x, 0)[3]}; };
+  auto colour = [&](int x) {
+    return std::array<uint8_t, 4>{map.at(x, 0)[0], map.at(x, 0)[1], map.at(x, 0)[2], map.at(x, 0)[3]};
+  };
   EXPECT_EQ(colour(0), (std::array<uint8_t, 4>{0, 0, 0, 255}));
   EXPECT_EQ(colour(1), heatMapColour(1));
   EXPECT_EQ(colour(2), heatMapColour(200));

@@ -1,7 +1,7 @@
+#include <string>
+
 #include <tessera/core/error.hpp>
 #include <tessera/image/image.hpp>
-
-#include <string>
 
 namespace tessera {
 namespace {
@@ -28,9 +28,7 @@ Image8::Image8(int width_, int height_) {
   rgba.assign(static_cast<size_t>(pixelCount()) * 4, 0);
 }
 
-uint8_t* Image8::at(int x, int y) {
-  return const_cast<uint8_t*>(static_cast<const Image8&>(*this).at(x, y));
-}
+uint8_t* Image8::at(int x, int y) { return const_cast<uint8_t*>(static_cast<const Image8&>(*this).at(x, y)); }
 
 const uint8_t* Image8::at(int x, int y) const {
   if (x < 0 || y < 0 || x >= width || y >= height) {

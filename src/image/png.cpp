@@ -7,8 +7,8 @@
 // caller, between phases, where RAII cleans up. Between phases only
 // png_get_*() calls are made, which never raise errors (the jmp_buf then points
 // into a returned frame).
-#include <png.h>
 #include <fcntl.h>
+#include <png.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -63,8 +63,7 @@ bool readBytes(Source& source, uint8_t* out, size_t n) {
       std::snprintf(source.sink->message, sizeof source.sink->message, "read failed: %s",
                     std::strerror(errno));
     } else {
-      std::snprintf(source.sink->message, sizeof source.sink->message,
-                    "unexpected end of file (truncated)");
+      std::snprintf(source.sink->message, sizeof source.sink->message, "unexpected end of file (truncated)");
     }
     return false;
   }
@@ -96,7 +95,8 @@ struct ReadState {
 };
 
 bool withinLimits(png_uint_32 width, png_uint_32 height) {
-  return width <= static_cast<png_uint_32>(kMaxImageSide) && height <= static_cast<png_uint_32>(kMaxImageSide) &&
+  return width <= static_cast<png_uint_32>(kMaxImageSide) &&
+         height <= static_cast<png_uint_32>(kMaxImageSide) &&
          uint64_t{width} * height <= static_cast<uint64_t>(kMaxImagePixels);
 }
 
@@ -213,14 +213,14 @@ void onFlush(png_structp) {}  // the FILE is flushed and checked once, after the
 bool encode(WriteState& s, const Image8& image, png_bytepp rows) {
   if (setjmp(png_jmpbuf(s.png))) return false;
   png_set_write_fn(s.png, &s, onWrite, onFlush);
-  png_set_IHDR(s.png, s.info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
-               PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+  png_set_IHDR(s.png, s.info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height),
+               8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
-  // Renders and goldens are written often; zlib level 3 with the Up and Paeth filters
-  // encodes a 1920x1080 render several times faster than libpng's defaults (level 6,
-  // all five filters) for files a few per cent larger (docs/adr/0002-png-libpng.md).
-  png_set_compression_level(s.png, 3);
-  png_set_filter(s.png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP | PNG_FILTER_PAETH);
+  // libpng's defaults, spelled out: zlib level 6 and adaptive choice among all five filters
+  // give the smallest files, and golden images are committed. Level 1 with the Up filter
+  // encodes a 1920x1080 render ~4x faster but 2.7x larger (docs/adr/0002-png-libpng.md).
+  png_set_compression_level(s.png, 6);
+  png_set_filter(s.png, PNG_FILTER_TYPE_BASE, PNG_ALL_FILTERS);
   png_write_info(s.png, s.info);
   png_write_image(s.png, rows);
   png_write_end(s.png, nullptr);
@@ -236,8 +236,8 @@ void openTemp(WriteState& s, const std::string& path) {
     const int fd = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0) {
       if (errno == EEXIST) continue;
-      throw Error(ErrorCode::Io, path + ": cannot create a temporary file to write the PNG: " +
-                                     std::strerror(errno));
+      throw Error(ErrorCode::Io,
+                  path + ": cannot create a temporary file to write the PNG: " + std::strerror(errno));
     }
     s.file = ::fdopen(fd, "wb");
     if (!s.file) {
@@ -305,7 +305,9 @@ void writePng(const std::string& path, const Image8& image) {
     std::fclose(file);
     throw Error(ErrorCode::Io, path + ": cannot write PNG: " + std::strerror(saved));
   }
-  if (std::fclose(file) != 0) throw Error(ErrorCode::Io, path + ": cannot write PNG: " + std::strerror(errno));
+  if (std::fclose(file) != 0) {
+    throw Error(ErrorCode::Io, path + ": cannot write PNG: " + std::strerror(errno));
+  }
   if (std::rename(s.tempPath.c_str(), path.c_str()) != 0) {
     throw Error(ErrorCode::Io, path + ": cannot rename the temporary file " + s.tempPath +
                                    " over it: " + std::strerror(errno));

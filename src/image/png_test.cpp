@@ -1,7 +1,6 @@
 // readPng / writePng / decodePng. Test PNGs of every colour type are built
 // byte by byte here (zlib for IDAT, our own CRC), independently of libpng's
 // encoder, so the decoder is checked against files we know the meaning of.
-#include <gtest/gtest.h>
 #include <png.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -16,6 +15,8 @@
 #include <iterator>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include <tessera/core/error.hpp>
 #include <tessera/image/image.hpp>
@@ -118,8 +119,8 @@ class PngFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("tessera_png_test_" + std::to_string(::getpid()) + "_" + info->name());
+    dir_ =
+        fs::temp_directory_path() / ("tessera_png_test_" + std::to_string(::getpid()) + "_" + info->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -128,14 +129,14 @@ class PngFileTest : public ::testing::Test {
 };
 
 // Expects `fn` to throw tessera::Error with `code` and a message containing every one of `parts`.
-template <class Fn>
-void expectError(Fn&& fn, ErrorCode code, const std::vector<std::string>& parts) {
+template <class Fn> void expectError(Fn&& fn, ErrorCode code, const std::vector<std::string>& parts) {
   try {
     fn();
     ADD_FAILURE() << "no tessera::Error thrown";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), code) << e.what();
-    for (const std::string& part : parts) EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    for (const std::string& part : parts)
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
   }
 }
 
@@ -181,6 +182,15 @@ TEST_F(PngFileTest, FailedWriteLeavesOldFileAndNoTemporary) {
   expectError([&] { writePng(path, broken); }, ErrorCode::Mismatch, {path});
   expectError([&] { writePng(path, Image8{}); }, ErrorCode::InvalidArgument, {path, "0x0"});
   EXPECT_EQ(readPng(path), makeTestImage(3, 3));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
+}
+
+TEST_F(PngFileTest, FailedRenameRemovesTheTemporaryFile) {
+  // The whole PNG is written to the temporary file, then rename() onto a folder fails.
+  const fs::path target = dir_ / "taken.png";
+  fs::create_directory(target);
+  expectError([&] { writePng(target.string(), makeTestImage(8, 8)); }, ErrorCode::Io, {target.string()});
+  EXPECT_TRUE(fs::is_directory(target));
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }
 
@@ -332,8 +342,8 @@ TEST(PngDecode, GreyAlpha8KeepsAlpha) {
 
 TEST(PngDecode, Grey16ScalesWithRounding) {
   // 0x12FF: the high byte alone would give 0x12 = 18; 4863 * 255 / 65535 = 18.9 rounds to 19.
-  const Image8 img = decode(makePng(4, 1, 16, PNG_COLOR_TYPE_GRAY, {Bytes{0x00, 0x00, 0xFF, 0xFF, 0x12, 0xFF,
-                                                                           0x80, 0x80}}));
+  const Image8 img =
+      decode(makePng(4, 1, 16, PNG_COLOR_TYPE_GRAY, {Bytes{0x00, 0x00, 0xFF, 0xFF, 0x12, 0xFF, 0x80, 0x80}}));
   EXPECT_EQ(px(img, 0, 0), (Rgba{0, 0, 0, 255}));
   EXPECT_EQ(px(img, 1, 0), (Rgba{255, 255, 255, 255}));
   EXPECT_EQ(px(img, 2, 0), (Rgba{19, 19, 19, 255}));
@@ -347,21 +357,22 @@ TEST(PngDecode, Rgb8GetsOpaqueAlpha) {
 }
 
 TEST(PngDecode, Rgba16ScalesEveryChannel) {
-  const Image8 img = decode(makePng(1, 1, 16, PNG_COLOR_TYPE_RGB_ALPHA,
-                                    {Bytes{0xFF, 0xFF, 0x00, 0x00, 0x12, 0xFF, 0x64, 0x64}}));
+  const Image8 img = decode(
+      makePng(1, 1, 16, PNG_COLOR_TYPE_RGB_ALPHA, {Bytes{0xFF, 0xFF, 0x00, 0x00, 0x12, 0xFF, 0x64, 0x64}}));
   EXPECT_EQ(px(img, 0, 0), (Rgba{255, 0, 19, 100}));  // 0x6464 = 257 * 100
 }
 
 TEST(PngDecode, Rgb16GetsOpaqueAlpha) {
-  const Image8 img = decode(makePng(1, 1, 16, PNG_COLOR_TYPE_RGB, {Bytes{0x01, 0x01, 0x02, 0x02, 0xFE, 0xFE}}));
+  const Image8 img =
+      decode(makePng(1, 1, 16, PNG_COLOR_TYPE_RGB, {Bytes{0x01, 0x01, 0x02, 0x02, 0xFE, 0xFE}}));
   EXPECT_EQ(px(img, 0, 0), (Rgba{1, 2, 254, 255}));
 }
 
 TEST(PngDecode, PaletteWithTransparencyExpands) {
   const Bytes plte = {255, 0, 0, 0, 255, 0, 0, 0, 255};  // red, green, blue
   const Bytes trns = {128, 0};                           // red half, green clear, blue opaque (implied)
-  const Image8 img = decode(makePng(3, 1, 8, PNG_COLOR_TYPE_PALETTE, {Bytes{2, 0, 1}},
-                                    {{"PLTE", plte}, {"tRNS", trns}}));
+  const Image8 img =
+      decode(makePng(3, 1, 8, PNG_COLOR_TYPE_PALETTE, {Bytes{2, 0, 1}}, {{"PLTE", plte}, {"tRNS", trns}}));
   EXPECT_EQ(px(img, 0, 0), (Rgba{0, 0, 255, 255}));
   EXPECT_EQ(px(img, 1, 0), (Rgba{255, 0, 0, 128}));
   EXPECT_EQ(px(img, 2, 0), (Rgba{0, 255, 0, 0}));
@@ -379,8 +390,8 @@ TEST(PngDecode, TwoBitPaletteWithoutTransparencyIsOpaque) {
 
 TEST(PngDecode, ColourKeyTransparencyBecomesAlpha) {
   // RGB tRNS: the colour (1, 2, 3) is transparent.
-  const Image8 rgb = decode(makePng(2, 1, 8, PNG_COLOR_TYPE_RGB, {Bytes{1, 2, 3, 1, 2, 4}},
-                                    {{"tRNS", Bytes{0, 1, 0, 2, 0, 3}}}));
+  const Image8 rgb = decode(
+      makePng(2, 1, 8, PNG_COLOR_TYPE_RGB, {Bytes{1, 2, 3, 1, 2, 4}}, {{"tRNS", Bytes{0, 1, 0, 2, 0, 3}}}));
   EXPECT_EQ(px(rgb, 0, 0), (Rgba{1, 2, 3, 0}));
   EXPECT_EQ(px(rgb, 1, 0), (Rgba{1, 2, 4, 255}));
   // Grey tRNS: grey 7 is transparent.

@@ -1,12 +1,12 @@
 // Tests for Mat3 / Mat4: layout, products in the documented order, transpose, determinant, inverse,
 // element-type conversion, and bit-identical results for scalar matrices times lane vectors.
-#include <tessera/math/mat.hpp>
-
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstring>
 #include <random>
+
+#include <gtest/gtest.h>
+
+#include <tessera/math/mat.hpp>
 
 namespace tessera {
 namespace {
@@ -81,7 +81,8 @@ TEST(MatTest, SumOrderIsColumnsLeftToRight) {
   // r = ((c0 x + c1 y) + c2 z) + c3 w, evaluated in float: pick values where another order differs.
   const Mat4f m = Mat4f::fromRows({1e8f, 1.0f, -1e8f, 1.0f}, {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0});
   const Vec4f v(1, 1, 1, 1);
-  const float expected = ((1e8f * 1.0f + 1.0f * 1.0f) + -1e8f * 1.0f) + 1.0f * 1.0f;  // = 1 (the first 1 is lost)
+  const float expected =
+      ((1e8f * 1.0f + 1.0f * 1.0f) + -1e8f * 1.0f) + 1.0f * 1.0f;  // = 1 (the first 1 is lost)
   EXPECT_EQ((m * v).x, expected);
   EXPECT_EQ(expected, 1.0f);
 }
@@ -135,7 +136,8 @@ TEST(MatTest, DeterminantIsMultiplicative) {
     const double lhs = determinant(a * b), rhs = determinant(a) * determinant(b);
     EXPECT_NEAR(lhs, rhs, 1e-11 * std::max(1.0, std::fabs(rhs)));
     const Mat3d c = randomMat3<double>(rng), d = randomMat3<double>(rng);
-    EXPECT_NEAR(determinant(c * d), determinant(c) * determinant(d), 1e-12 * std::max(1.0, std::fabs(determinant(c * d))));
+    EXPECT_NEAR(determinant(c * d), determinant(c) * determinant(d),
+                1e-12 * std::max(1.0, std::fabs(determinant(c * d))));
     EXPECT_NEAR(determinant(transpose(a)), determinant(a), 1e-12 * std::max(1.0, std::fabs(determinant(a))));
   }
 }
@@ -193,7 +195,8 @@ TEST(MatTest, SingularInverseGivesNonFinite) {
 }
 
 TEST(MatTest, ElementTypeConversionAndBlocks) {
-  const Mat4d md = Mat4d::fromRows({0.1, 0.2, 0.3, 0.4}, {1, 2, 3, 4}, {1.0 / 3, 2.0 / 3, 1, 2}, {0, 0, 0, 1});
+  const Mat4d md =
+      Mat4d::fromRows({0.1, 0.2, 0.3, 0.4}, {1, 2, 3, 4}, {1.0 / 3, 2.0 / 3, 1, 2}, {0, 0, 0, 1});
   const Mat4f mf = Mat4f(md);
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) EXPECT_EQ(mf(r, c), static_cast<float>(md(r, c)));
@@ -205,7 +208,8 @@ TEST(MatTest, ElementTypeConversionAndBlocks) {
   const Mat3f ulf(md);  // upper-left with conversion
   EXPECT_EQ(ulf, Mat3f(ul));
   const Mat4d embedded(ul);
-  EXPECT_EQ(embedded, Mat4d::fromRows({0.1, 0.2, 0.3, 0}, {1, 2, 3, 0}, {1.0 / 3, 2.0 / 3, 1, 0}, {0, 0, 0, 1}));
+  EXPECT_EQ(embedded,
+            Mat4d::fromRows({0.1, 0.2, 0.3, 0}, {1, 2, 3, 0}, {1.0 / 3, 2.0 / 3, 1, 0}, {0, 0, 0, 1}));
 }
 
 TEST(MatTest, AffineHelpers) {

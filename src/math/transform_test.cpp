@@ -1,12 +1,12 @@
 // Tests for the transform builders against the GLU / OpenGL / Direct3D formulas written out, plus the
 // geometric properties each builder promises (where points go, handedness, depth ranges).
-#include <tessera/math/transform.hpp>
-
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numbers>
 #include <random>
+
+#include <gtest/gtest.h>
+
+#include <tessera/math/transform.hpp>
 
 namespace tessera {
 namespace {
@@ -47,7 +47,8 @@ Mat4d gluLookAtRef(double ex, double ey, double ez, double cx, double cy, double
   const double sl = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
   for (double& v : s) v /= sl;
   const double u[3] = {s[1] * f[2] - s[2] * f[1], s[2] * f[0] - s[0] * f[2], s[0] * f[1] - s[1] * f[0]};
-  const double m[4][4] = {{s[0], s[1], s[2], 0}, {u[0], u[1], u[2], 0}, {-f[0], -f[1], -f[2], 0}, {0, 0, 0, 1}};
+  const double m[4][4] = {
+      {s[0], s[1], s[2], 0}, {u[0], u[1], u[2], 0}, {-f[0], -f[1], -f[2], 0}, {0, 0, 0, 1}};
   const double t[4][4] = {{1, 0, 0, -ex}, {0, 1, 0, -ey}, {0, 0, 1, -ez}, {0, 0, 0, 1}};
   return fromArray(m) * fromArray(t);
 }
@@ -65,7 +66,8 @@ Mat4d gluPerspectiveRef(double fovyDeg, double aspect, double zNear, double zFar
 // glFrustum man page.
 Mat4d glFrustumRef(double l, double r, double b, double t, double n, double f) {
   const double A = (r + l) / (r - l), B = (t + b) / (t - b), C = -(f + n) / (f - n), D = -2 * f * n / (f - n);
-  const double m[4][4] = {{2 * n / (r - l), 0, A, 0}, {0, 2 * n / (t - b), B, 0}, {0, 0, C, D}, {0, 0, -1, 0}};
+  const double m[4][4] = {
+      {2 * n / (r - l), 0, A, 0}, {0, 2 * n / (t - b), B, 0}, {0, 0, C, D}, {0, 0, -1, 0}};
   return fromArray(m);
 }
 // glOrtho man page.
@@ -177,7 +179,8 @@ TEST(TransformTest, LookAtPutsCenterDownMinusZ) {
   EXPECT_GT(upView.y, 0.0);
   EXPECT_NEAR(determinant(m), 1.0, 1e-14);  // a rigid motion, no mirror
   // Default camera: eye on +Z looking at the origin is the identity rotation.
-  EXPECT_LT(maxAbsDiff(lookAt(Vec3d(0, 0, 5), Vec3d(0, 0, 0), Vec3d(0, 1, 0)), translate(Vec3d(0, 0, -5))), 1e-15);
+  EXPECT_LT(maxAbsDiff(lookAt(Vec3d(0, 0, 5), Vec3d(0, 0, 0), Vec3d(0, 1, 0)), translate(Vec3d(0, 0, -5))),
+            1e-15);
 }
 
 TEST(TransformTest, LookAtLHPutsCenterDownPlusZ) {
@@ -225,7 +228,8 @@ TEST(TransformTest, PerspectiveDepthRanges) {
 TEST(TransformTest, FrustumMatchesGlFrustum) {
   const double cases[][6] = {{-1, 1, -1, 1, 1, 10}, {-2, 1, -0.5, 1.5, 0.1, 100}, {0.5, 3, -3, -1, 2, 5}};
   for (const auto& k : cases) {
-    EXPECT_LT(maxAbsDiff(frustum(k[0], k[1], k[2], k[3], k[4], k[5]), glFrustumRef(k[0], k[1], k[2], k[3], k[4], k[5])),
+    EXPECT_LT(maxAbsDiff(frustum(k[0], k[1], k[2], k[3], k[4], k[5]),
+                         glFrustumRef(k[0], k[1], k[2], k[3], k[4], k[5])),
               1e-14);
     const Mat4d zo = frustum(k[0], k[1], k[2], k[3], k[4], k[5], ClipDepth::ZeroToOne);
     // The near-plane corners map to the NDC corners at depth 0; the far plane is depth 1.

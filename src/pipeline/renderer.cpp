@@ -170,7 +170,7 @@ class DrawContext {
 
   void shadeVertex(uint32_t vertex, float* out) {
     VertexInput<VertexLanes> in;
-    fetcher_.fetch(vertex, instance_, in);
+    fetcher_.fetch(vertex, instance_, args_.firstInstance, in);
     VertexOutput<VertexLanes> o;
     shaders_.table->vertex(shaders_.vertexShader, in, o);
     ++stats_.verticesShaded;

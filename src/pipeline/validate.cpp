@@ -261,7 +261,7 @@ DrawExtent validateDraw(const Framebuffer& fb, const PipelineState& state, const
     if (b.rate == VertexRate::PerVertex) {
       if (extent.anyVertex) checkElement(inputs, a, extent.maxVertex, "vertex");
     } else {
-      checkElement(inputs, a, lastInstance / b.divisor, "instance element");
+      checkElement(inputs, a, uint64_t(args.firstInstance) + (args.instanceCount - 1) / b.divisor, "instance element");
     }
   }
   return extent;

@@ -3,10 +3,10 @@
 // and by `tessera diff`.
 #pragma once
 
-#include <tessera/image/image.hpp>
-
 #include <array>
 #include <cstdint>
+
+#include <tessera/image/image.hpp>
 
 namespace tessera {
 
@@ -15,10 +15,10 @@ struct ImageDiff {
   // MSE the mean of the squared 8-bit differences of every channel of every
   // pixel. +infinity when the images are identical (and for empty images).
   double psnr = 0;
-  int maxError = 0;                          // largest |a - b| of any channel, 0..255
-  std::array<int, 4> maxErrorPerChannel{};   // largest |a - b| of R, G, B, A
-  int64_t pixelsOverTolerance = 0;           // pixels with some channel |a - b| > tolerance
-  int64_t pixelCount = 0;                    // width * height
+  int maxError = 0;                         // largest |a - b| of any channel, 0..255
+  std::array<int, 4> maxErrorPerChannel{};  // largest |a - b| of R, G, B, A
+  int64_t pixelsOverTolerance = 0;          // pixels with some channel |a - b| > tolerance
+  int64_t pixelCount = 0;                   // width * height
 
   bool identical() const { return maxError == 0; }
   double fractionOverTolerance() const {

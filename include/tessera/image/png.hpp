@@ -14,11 +14,11 @@
 //   InvalidArgument / Mismatch  writing an empty image or one whose rgba size is wrong.
 #pragma once
 
-#include <tessera/image/image.hpp>
-
 #include <cstddef>
 #include <cstdint>
 #include <string>
+
+#include <tessera/image/image.hpp>
 
 namespace tessera {
 

@@ -38,9 +38,9 @@
 namespace tessera {
 
 // The float lane types these functions accept: float and simd::Float<N>.
-template <class F> concept LaneFloat =
-    std::same_as<F, float> || std::same_as<F, simd::Float<1>> || std::same_as<F, simd::Float<4>> ||
-    std::same_as<F, simd::Float<8>> || std::same_as<F, simd::Float<16>>;
+template <class F>
+concept LaneFloat = std::same_as<F, float> || std::same_as<F, simd::Float<1>> ||
+    std::same_as<F, simd::Float<4>> || std::same_as<F, simd::Float<8>> || std::same_as<F, simd::Float<16>>;
 
 namespace detail::fn {
 
@@ -58,10 +58,10 @@ inline float asFloat(int32_t i) {
 }
 template <int N> simd::Float<N> asFloat(simd::Int<N> i) { return simd::bitcastToFloat(i); }
 // Truncating conversions; callers keep the values well inside int32.
-inline int32_t toInt(float x) { return static_cast<int32_t>(x); }
-template <int N> simd::Int<N> toInt(simd::Float<N> x) { return simd::toInt(x); }
-inline float toFloat(int32_t i) { return static_cast<float>(i); }
-template <int N> simd::Float<N> toFloat(simd::Int<N> i) { return simd::toFloat(i); }
+inline int32_t truncToInt(float x) { return static_cast<int32_t>(x); }
+template <int N> simd::Int<N> truncToInt(simd::Float<N> x) { return simd::toInt(x); }
+inline float intToFloat(int32_t i) { return static_cast<float>(i); }
+template <int N> simd::Float<N> intToFloat(simd::Int<N> i) { return simd::toFloat(i); }
 
 inline bool mAnd(bool a, bool b) { return a && b; }
 inline bool mOr(bool a, bool b) { return a || b; }
@@ -79,7 +79,9 @@ inline constexpr int32_t kSignBit = std::numeric_limits<int32_t>::min();
 // Canonical NaN for every NaN lane (see the header comment).
 template <class F> F canonical(F r) { return sel<F>(simd::isNan(r), F(kNaN), r); }
 // |x| <= FLT_MAX, false for infinities and NaN.
-template <class F> simd::MaskOf<F> isFinite(F x) { return simd::abs(x) <= F(std::numeric_limits<float>::max()); }
+template <class F> simd::MaskOf<F> isFinite(F x) {
+  return simd::abs(x) <= F(std::numeric_limits<float>::max());
+}
 template <class F> simd::IntOf<F> signBits(F x) { return asInt(x) & simd::IntOf<F>(kSignBit); }
 // |v| with the sign bit of `s` (copysign); also right for zeros and infinities.
 template <class F> F withSignOf(F v, F s) { return asFloat(asInt(simd::abs(v)) | signBits(s)); }
@@ -125,7 +127,7 @@ template <class F> F exp2Core(F hi, F lo) {
   p = p * f + F(2.4022650718688965e-01f);
   p = p * f + F(6.931471824645996e-01f);
   p = p * f + F(1.0f);
-  const auto ni = toInt(n);
+  const auto ni = truncToInt(n);
   const auto n1 = ni >> 1;  // arithmetic shift: floor(n / 2), n1, n - n1 in [-80, 80]
   const auto n2 = ni - n1;
   const F s1 = asFloat((n1 + simd::IntOf<F>(127)) << 23);
@@ -144,7 +146,7 @@ template <class F> void log2Core(F x, F& hi, F& lo) {
   const auto sub = x < F(1.17549435e-38f);  // subnormal: scale by 2^23 first (exact)
   const F xs = sel<F>(sub, x * F(8388608.0f), x);
   const I bits = asInt(xs);
-  F e = toFloat((bits >> 23) & I(0xff)) - F(127.0f);
+  F e = intToFloat((bits >> 23) & I(0xff)) - F(127.0f);
   e = sel<F>(sub, e - F(23.0f), e);
   F m = asFloat((bits & I(0x007fffff)) | I(0x3f800000));  // [1, 2)
   const auto big = m > F(1.4142135381698608f);
@@ -220,13 +222,19 @@ template <class F> F atanNonNeg(F t) {
   const F offLo = sel<F>(big, F(kPio2Lo), sel<F>(mid, F(kPio4Lo), F(0.0f)));
   const F z = u * u;
   const F p = (((F(8.05374449538e-2f) * z - F(1.38776856032e-1f)) * z + F(1.99777106478e-1f)) * z -
-               F(3.33329491539e-1f)) * z * u + u;
+               F(3.33329491539e-1f)) *
+                  z * u +
+              u;
   return offHi + (p + offLo);
 }
 // asin(s) for s in [0, 0.5]: Cephes asinf polynomial, s + s^3 P(s^2).
 template <class F> F asinSmall(F s, F z) {
   return ((((F(4.2163199048e-2f) * z + F(2.4181311049e-2f)) * z + F(4.5470025998e-2f)) * z +
-           F(7.4953002686e-2f)) * z + F(1.6666752422e-1f)) * z * s + s;
+           F(7.4953002686e-2f)) *
+              z +
+          F(1.6666752422e-1f)) *
+             z * s +
+         s;
 }
 
 }  // namespace detail::fn
@@ -261,7 +269,7 @@ template <LaneFloat F> F log2(F x) {
   log2Core(x, hi, lo);
   F r = sel<F>(x == F(kInf), F(kInf), hi);
   r = sel<F>(x == F(0.0f), F(-kInf), r);
-  r = sel<F>(x < F(0.0f), F(kNaN), r);
+  r = sel<F>(mOr(x < F(0.0f), simd::isNan(x)), F(kNaN), r);
   return canonical(r);
 }
 
@@ -276,7 +284,7 @@ template <LaneFloat F> F log(F x) {
   F r = p + ((pe + hi * F(kLn2Lo)) + lo * F(kLn2Hi));
   r = sel<F>(x == F(kInf), F(kInf), r);
   r = sel<F>(x == F(0.0f), F(-kInf), r);
-  r = sel<F>(x < F(0.0f), F(kNaN), r);
+  r = sel<F>(mOr(x < F(0.0f), simd::isNan(x)), F(kNaN), r);
   return canonical(r);
 }
 
@@ -311,23 +319,25 @@ template <LaneFloat F> F pow(F x, F y) {
 // ================================================================================================
 
 // sin(x): Cody-Waite reduction to [-pi/4, pi/4] (accurate for |x| < 1e5, see reduceHalfPi), then the
-// Cephes polynomials. sin(+-0) = +-0, subnormal x -> x; +-inf and NaN -> NaN.
+// Cephes polynomials. Computed on |x| with the sign put back, so sin is exactly odd: sin(-x) == -sin(x)
+// bit for bit, and sin(+-0) = +-0, subnormal x -> x; +-inf and NaN -> NaN.
 template <LaneFloat F> F sin(F x) {
   using namespace detail::fn;
   F r, q;
-  reduceHalfPi(x, r, q);
+  reduceHalfPi(simd::abs(x), r, q);
   const auto odd = mOr(q == F(1.0f), q == F(3.0f));
   F v = sel<F>(odd, cosPoly(r), sinPoly(r));
   v = sel<F>(q >= F(2.0f), -v, v);
   v = simd::min(simd::max(v, F(-1.0f)), F(1.0f));
+  v = asFloat(asInt(v) ^ signBits(x));
   return canonical(sel<F>(isFinite(x), v, F(kNaN)));
 }
 
-// cos(x): as sin, one quadrant on. cos(+-0) = 1; +-inf and NaN -> NaN.
+// cos(x): as sin, one quadrant on, computed on |x| (exactly even). cos(+-0) = 1; +-inf and NaN -> NaN.
 template <LaneFloat F> F cos(F x) {
   using namespace detail::fn;
   F r, q;
-  reduceHalfPi(x, r, q);
+  reduceHalfPi(simd::abs(x), r, q);
   const auto odd = mOr(q == F(1.0f), q == F(3.0f));
   F v = sel<F>(odd, sinPoly(r), cosPoly(r));
   v = sel<F>(mOr(q == F(1.0f), q == F(2.0f)), -v, v);
@@ -335,15 +345,16 @@ template <LaneFloat F> F cos(F x) {
   return canonical(sel<F>(isFinite(x), v, F(kNaN)));
 }
 
-// tan(x) = sin r / cos r (even quadrant) or -cos r / sin r (odd), from one reduction. tan(+-0) = +-0;
-// near the poles the result is large and finite; +-inf and NaN -> NaN.
+// tan(x) = sin r / cos r (even quadrant) or -cos r / sin r (odd), from one reduction of |x|, sign put
+// back (exactly odd). tan(+-0) = +-0; near the poles the result is large and finite; +-inf, NaN -> NaN.
 template <LaneFloat F> F tan(F x) {
   using namespace detail::fn;
   F r, q;
-  reduceHalfPi(x, r, q);
+  reduceHalfPi(simd::abs(x), r, q);
   const F s = sinPoly(r), c = cosPoly(r);
   const auto odd = mOr(q == F(1.0f), q == F(3.0f));
-  const F v = sel<F>(odd, -c / s, s / c);
+  F v = sel<F>(odd, -c / s, s / c);
+  v = asFloat(asInt(v) ^ signBits(x));
   return canonical(sel<F>(isFinite(x), v, F(kNaN)));
 }
 
@@ -357,7 +368,8 @@ template <LaneFloat F> F atan(F x) {
 //   atan2(+-0, +0 or x > 0) = +-0; atan2(+-0, -0 or x < 0) = +-pi; atan2(y != 0, +-0) = +-pi/2;
 //   atan2(+-inf, +inf) = +-pi/4; atan2(+-inf, -inf) = +-3pi/4; atan2(+-inf, finite) = +-pi/2;
 //   atan2(+-finite, +inf) = +-0; atan2(+-finite, -inf) = +-pi; any NaN -> NaN.
-// Method: a = atan(min(|x|,|y|) / max(|x|,|y|)) <= pi/4, then pi/2 - a and pi - a with hi + lo constants.
+// Method: b = atan(min(|x|,|y|) / max(|x|,|y|)) <= pi/4, then the angle is C +- b with C = 0, pi/2 or pi
+// by octant, evaluated as C_hi + (C_lo +- b) so that only the last addition rounds at full size.
 template <LaneFloat F> F atan2(F y, F x) {
   using namespace detail::fn;
   F ax = simd::abs(x), ay = simd::abs(y);
@@ -367,10 +379,13 @@ template <LaneFloat F> F atan2(F y, F x) {
   const auto swap = ay > ax;
   const F num = sel<F>(swap, ax, ay), den = sel<F>(swap, ay, ax);
   const F t = sel<F>(den == F(0.0f), F(0.0f), num / den);  // both zero -> 0
-  F a = atanNonNeg(t);
-  a = sel<F>(swap, (F(kPio2Hi) - a) + F(kPio2Lo), a);
+  const F b = atanNonNeg(t);
   const auto xNeg = signBits(x) == simd::IntOf<F>(kSignBit);
-  a = sel<F>(xNeg, (F(kPiHi) - a) + F(kPiLo), a);
+  // x >= 0: b or pi/2 - b (swap); x < 0: pi - b or pi/2 + b (swap).
+  const F cHi = sel<F>(swap, F(kPio2Hi), sel<F>(xNeg, F(kPiHi), F(0.0f)));
+  const F cLo = sel<F>(swap, F(kPio2Lo), sel<F>(xNeg, F(kPiLo), F(0.0f)));
+  const auto minus = mAnd(mOr(swap, xNeg), mNot(mAnd(swap, xNeg)));
+  F a = cHi + (cLo + sel<F>(minus, -b, b));
   a = sel<F>(mOr(simd::isNan(x), simd::isNan(y)), F(kNaN), a);
   return canonical(withSignOf(a, y));
 }

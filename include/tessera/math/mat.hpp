@@ -139,7 +139,8 @@ template <class T> constexpr Mat4<T> operator*(const Mat4<T>& a, const Mat4<T>& 
 template <class T> constexpr Mat3<T>& operator*=(Mat3<T>& a, const Mat3<T>& b) { return a = a * b; }
 template <class T> constexpr Mat4<T>& operator*=(Mat4<T>& a, const Mat4<T>& b) { return a = a * b; }
 
-// ---- transpose ---------------------------------------------------------------------------------------------
+// ---- transpose
+// ---------------------------------------------------------------------------------------------
 template <class T> constexpr Mat3<T> transpose(const Mat3<T>& m) { return {m.row(0), m.row(1), m.row(2)}; }
 template <class T> constexpr Mat4<T> transpose(const Mat4<T>& m) {
   return {m.row(0), m.row(1), m.row(2), m.row(3)};
@@ -147,7 +148,9 @@ template <class T> constexpr Mat4<T> transpose(const Mat4<T>& m) {
 
 // ---- determinant and inverse ---------------------------------------------------------------------------
 // det = c0 . (c1 x c2) (the scalar triple product of the columns).
-template <class T> constexpr T determinant(const Mat3<T>& m) { return dot(m.col[0], cross(m.col[1], m.col[2])); }
+template <class T> constexpr T determinant(const Mat3<T>& m) {
+  return dot(m.col[0], cross(m.col[1], m.col[2]));
+}
 
 // inverse(m) = adj(m) / det(m): the rows of the adjugate are c1 x c2, c2 x c0, c0 x c1. Never throws;
 // a singular matrix (det = 0) gives inf / NaN elements, a nearly singular one large, inaccurate ones.
@@ -193,22 +196,18 @@ template <class T> constexpr T determinant(const Mat4<T>& m) { return detail::Mi
 template <class T> constexpr Mat4<T> inverse(const Mat4<T>& a) {
   const detail::Minors4<T> k(a);
   const T det = k.det();
-  const Vec4<T> r0{a(1, 1) * k.c5 - a(1, 2) * k.c4 + a(1, 3) * k.c3,
-                   -a(0, 1) * k.c5 + a(0, 2) * k.c4 - a(0, 3) * k.c3,
-                   a(3, 1) * k.s5 - a(3, 2) * k.s4 + a(3, 3) * k.s3,
-                   -a(2, 1) * k.s5 + a(2, 2) * k.s4 - a(2, 3) * k.s3};
-  const Vec4<T> r1{-a(1, 0) * k.c5 + a(1, 2) * k.c2 - a(1, 3) * k.c1,
-                   a(0, 0) * k.c5 - a(0, 2) * k.c2 + a(0, 3) * k.c1,
-                   -a(3, 0) * k.s5 + a(3, 2) * k.s2 - a(3, 3) * k.s1,
-                   a(2, 0) * k.s5 - a(2, 2) * k.s2 + a(2, 3) * k.s1};
-  const Vec4<T> r2{a(1, 0) * k.c4 - a(1, 1) * k.c2 + a(1, 3) * k.c0,
-                   -a(0, 0) * k.c4 + a(0, 1) * k.c2 - a(0, 3) * k.c0,
-                   a(3, 0) * k.s4 - a(3, 1) * k.s2 + a(3, 3) * k.s0,
-                   -a(2, 0) * k.s4 + a(2, 1) * k.s2 - a(2, 3) * k.s0};
-  const Vec4<T> r3{-a(1, 0) * k.c3 + a(1, 1) * k.c1 - a(1, 2) * k.c0,
-                   a(0, 0) * k.c3 - a(0, 1) * k.c1 + a(0, 2) * k.c0,
-                   -a(3, 0) * k.s3 + a(3, 1) * k.s1 - a(3, 2) * k.s0,
-                   a(2, 0) * k.s3 - a(2, 1) * k.s1 + a(2, 2) * k.s0};
+  const Vec4<T> r0{
+      a(1, 1) * k.c5 - a(1, 2) * k.c4 + a(1, 3) * k.c3, -a(0, 1) * k.c5 + a(0, 2) * k.c4 - a(0, 3) * k.c3,
+      a(3, 1) * k.s5 - a(3, 2) * k.s4 + a(3, 3) * k.s3, -a(2, 1) * k.s5 + a(2, 2) * k.s4 - a(2, 3) * k.s3};
+  const Vec4<T> r1{
+      -a(1, 0) * k.c5 + a(1, 2) * k.c2 - a(1, 3) * k.c1, a(0, 0) * k.c5 - a(0, 2) * k.c2 + a(0, 3) * k.c1,
+      -a(3, 0) * k.s5 + a(3, 2) * k.s2 - a(3, 3) * k.s1, a(2, 0) * k.s5 - a(2, 2) * k.s2 + a(2, 3) * k.s1};
+  const Vec4<T> r2{
+      a(1, 0) * k.c4 - a(1, 1) * k.c2 + a(1, 3) * k.c0, -a(0, 0) * k.c4 + a(0, 1) * k.c2 - a(0, 3) * k.c0,
+      a(3, 0) * k.s4 - a(3, 1) * k.s2 + a(3, 3) * k.s0, -a(2, 0) * k.s4 + a(2, 1) * k.s2 - a(2, 3) * k.s0};
+  const Vec4<T> r3{
+      -a(1, 0) * k.c3 + a(1, 1) * k.c1 - a(1, 2) * k.c0, a(0, 0) * k.c3 - a(0, 1) * k.c1 + a(0, 2) * k.c0,
+      -a(3, 0) * k.s3 + a(3, 1) * k.s1 - a(3, 2) * k.s0, a(2, 0) * k.s3 - a(2, 1) * k.s1 + a(2, 2) * k.s0};
   return Mat4<T>::fromRows(r0 / det, r1 / det, r2 / det, r3 / det);
 }
 

@@ -40,7 +40,9 @@ template <class T> constexpr Quat<T> operator-(const Quat<T>& a, const Quat<T>& 
   return {a.x - b.x, a.y - b.y, a.z - b.z, a.w - b.w};
 }
 template <class T> constexpr Quat<T> operator-(const Quat<T>& a) { return {-a.x, -a.y, -a.z, -a.w}; }
-template <class T> constexpr Quat<T> operator*(const Quat<T>& a, T s) { return {a.x * s, a.y * s, a.z * s, a.w * s}; }
+template <class T> constexpr Quat<T> operator*(const Quat<T>& a, T s) {
+  return {a.x * s, a.y * s, a.z * s, a.w * s};
+}
 template <class T> constexpr Quat<T> operator*(T s, const Quat<T>& a) { return a * s; }
 
 // Hamilton product: (a * b) applies b first, then a (see the header comment).

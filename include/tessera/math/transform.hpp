@@ -106,11 +106,11 @@ template <class T> Mat4<T> lookAtLH(const Vec3<T>& eye, const Vec3<T>& center, c
                            {z.x, z.y, z.z, -dot(z, eye)}, {T(0), T(0), T(0), T(1)});
 }
 
-// ---- projection (right-handed view space, looking down -Z) -------------------------------------------------
-// glFrustum: the view-space box x in [l, r], y in [b, t] at depth -n, with planes at -n and -f (0 < n < f).
-// MinusOneToOne: z_ndc = -1 at -n, +1 at -f (glFrustum's matrix). ZeroToOne: 0 at -n, 1 at -f.
-template <class T>
-Mat4<T> frustum(T l, T r, T b, T t, T n, T f, ClipDepth depth = ClipDepth::MinusOneToOne) {
+// ---- projection (right-handed view space, looking down -Z)
+// ------------------------------------------------- glFrustum: the view-space box x in [l, r], y in [b, t] at
+// depth -n, with planes at -n and -f (0 < n < f). MinusOneToOne: z_ndc = -1 at -n, +1 at -f (glFrustum's
+// matrix). ZeroToOne: 0 at -n, 1 at -f.
+template <class T> Mat4<T> frustum(T l, T r, T b, T t, T n, T f, ClipDepth depth = ClipDepth::MinusOneToOne) {
   Mat4<T> m;
   m(0, 0) = T(2) * n / (r - l);
   m(0, 2) = (r + l) / (r - l);
@@ -165,9 +165,9 @@ template <class T> Mat4<T> ortho(T l, T r, T b, T t, T n, T f, ClipDepth depth =
   return m;
 }
 
-// ---- projection (left-handed view space, looking down +Z) --------------------------------------------------
-// D3DXMatrixPerspectiveFovLH for ZeroToOne (z_ndc = 0 at +near, 1 at +far, w = +z_view);
-// the [-1, 1] variant maps +near to -1 and +far to +1.
+// ---- projection (left-handed view space, looking down +Z)
+// -------------------------------------------------- D3DXMatrixPerspectiveFovLH for ZeroToOne (z_ndc = 0 at
+// +near, 1 at +far, w = +z_view); the [-1, 1] variant maps +near to -1 and +far to +1.
 template <class T>
 Mat4<T> perspectiveLH(T fovyRadians, T aspect, T near, T far, ClipDepth depth = ClipDepth::ZeroToOne) {
   const T half = fovyRadians / T(2);

@@ -35,7 +35,7 @@ enum class Interpolation : uint8_t {
 template <class F> struct VertexInput {
   std::array<Vec4<F>, kMaxVertexAttributes> attributes;  // by location; unbound ones are (0, 0, 0, 1)
   simd::IntOf<F> vertexIndex;                            // index after baseVertex is added
-  simd::IntOf<F> instanceIndex;
+  simd::IntOf<F> instanceIndex;                          // from DrawArgs::firstInstance up (Vulkan InstanceIndex)
 };
 
 template <class F> struct VertexOutput {

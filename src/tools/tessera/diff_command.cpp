@@ -40,8 +40,8 @@ int runDiff(const DiffOptions& o) {
   const Image8 a = readPng(o.pathA);
   const Image8 b = readPng(o.pathB);
   if (a.width != b.width || a.height != b.height) {
-    throw Error(ErrorCode::Mismatch, "image sizes differ: " + o.pathA + " is " + std::to_string(a.width) + "x" +
-                                         std::to_string(a.height) + ", " + o.pathB + " is " +
+    throw Error(ErrorCode::Mismatch, "image sizes differ: " + o.pathA + " is " + std::to_string(a.width) +
+                                         "x" + std::to_string(a.height) + ", " + o.pathB + " is " +
                                          std::to_string(b.width) + "x" + std::to_string(b.height));
   }
   const ImageDiff d = compareImages(a, b, o.tolerance);
@@ -84,11 +84,12 @@ int runDiff(const DiffOptions& o) {
 void addDiffCommand(CLI::App& app, int& exitCode) {
   // Options live as long as the App's callbacks, which may run after this returns.
   auto o = std::make_shared<DiffOptions>();
-  CLI::App* diff = app.add_subcommand("diff", "Compare two PNG images (PSNR, max error, pixels over tolerance)");
+  CLI::App* diff =
+      app.add_subcommand("diff", "Compare two PNG images (PSNR, max error, pixels over tolerance)");
   diff->add_option("a", o->pathA, "First image (PNG)")->required();
   diff->add_option("b", o->pathB, "Second image (PNG)")->required();
-  o->minPsnrOption = diff->add_option("--min-psnr", o->minPsnr, "Fail (exit 1) when PSNR is below DB")
-                         ->type_name("DB");
+  o->minPsnrOption =
+      diff->add_option("--min-psnr", o->minPsnr, "Fail (exit 1) when PSNR is below DB")->type_name("DB");
   o->maxErrorOption = diff->add_option("--max-error", o->maxError,
                                        "Fail when any channel of any pixel differs by more than N (0-255)")
                           ->type_name("N")

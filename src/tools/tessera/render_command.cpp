@@ -56,7 +56,8 @@ int runRender(const RenderOptions& options) {
   }
   int width = 0, height = 0;
   if (!parseSize(options.size, width, height)) {
-    std::fprintf(stderr, "tessera: error: invalid --size '%s': expected WxH with W and H in 1..%d, e.g. 1280x720\n",
+    std::fprintf(stderr,
+                 "tessera: error: invalid --size '%s': expected WxH with W and H in 1..%d, e.g. 1280x720\n",
                  options.size.c_str(), kMaxTargetSize);
     return 2;
   }
@@ -85,7 +86,8 @@ int runRender(const RenderOptions& options) {
 void addRenderCommand(CLI::App& app, int& exitCode) {
   // The options live as long as the callback that reads them (CLI11 keeps both).
   auto options = std::make_shared<RenderOptions>();
-  CLI::App* render = app.add_subcommand("render", "Render a scene (default: the built-in demo scene) to a PNG file");
+  CLI::App* render =
+      app.add_subcommand("render", "Render a scene (default: the built-in demo scene) to a PNG file");
   render->add_option("scene", options->scene, "Scene file to render (not supported yet, issue 5)");
   render->add_option("-o,--output", options->output, "PNG file to write")->capture_default_str();
   render->add_option("--size", options->size, "Image size as WxH")->capture_default_str();

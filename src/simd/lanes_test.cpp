@@ -1,0 +1,106 @@
+#include <tessera/simd/lanes.hpp>
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <limits>
+
+namespace tessera::simd {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+// Edge inputs every width must treat alike: zeros, infinities, NaN, denormals.
+constexpr float kEdgeInputs[16] = {0.0f, -0.0f, 1.0f, -1.0f, kInf, -kInf, kNaN, 1e-45f,
+                                   -1e-45f, 1e-38f, 3.4e38f, 0.5f, 1.5f, 2.5f, -2.5f, 1e30f};
+
+template <int N> Float<N> loadEdge(int start) {
+  Float<N> f;
+  for (int i = 0; i < N; ++i) f.set(i, kEdgeInputs[(start + i) % 16]);
+  return f;
+}
+
+// Every lane of a width-N operation equals the scalar operation on that lane.
+template <int N> void expectLanewiseEqualsScalar() {
+  for (int s = 0; s < 16; ++s) {
+    const Float<N> a = loadEdge<N>(s), b = loadEdge<N>(s + 5);
+    const Float<N> results[] = {a + b, a - b, a * b, a / b, sqrt(a), floor(a), min(a, b), max(a, b), abs(a),
+                                roundEven(a)};
+    for (int i = 0; i < N; ++i) {
+      const float x = a[i], y = b[i];
+      const float expected[] = {x + y, x - y, x * y, x / y, std::sqrt(x), std::floor(x), x < y ? x : y,
+                                x > y ? x : y, std::fabs(x), std::nearbyint(x)};
+      for (int k = 0; k < 10; ++k) {
+        EXPECT_EQ(std::bit_cast<uint32_t>(results[k][i]), std::bit_cast<uint32_t>(expected[k]))
+            << "N=" << N << " op " << k << " lane " << i << " a=" << x << " b=" << y;
+      }
+    }
+  }
+}
+
+TEST(Lanes, EveryWidthComputesTheScalarBitsPerLane) {
+  expectLanewiseEqualsScalar<1>();
+  expectLanewiseEqualsScalar<4>();
+  expectLanewiseEqualsScalar<8>();
+  expectLanewiseEqualsScalar<16>();
+}
+
+TEST(Lanes, MinMaxWithNaNReturnTheSecondOperand) {
+  const Float<4> nan(kNaN), one(1.0f);
+  EXPECT_EQ(min(nan, one)[0], 1.0f);
+  EXPECT_TRUE(std::isnan(min(one, nan)[0]));
+  EXPECT_EQ(max(nan, one)[0], 1.0f);
+}
+
+TEST(Lanes, MaskBitsRoundTripAndSelectPicksPerLane) {
+  const Mask<8> m = Mask<8>::fromBits(0b10110010u);
+  EXPECT_EQ(bits(m), 0b10110010u);
+  EXPECT_TRUE(any(m));
+  EXPECT_FALSE(all(m));
+  EXPECT_TRUE(all(Mask<16>(true)));
+  EXPECT_TRUE(none(Mask<4>(false)));
+  const Float<8> r = select(m, Float<8>(1.0f), Float<8>(2.0f));
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(r[i], ((0b10110010u >> i) & 1u) ? 1.0f : 2.0f) << i;
+  EXPECT_EQ(bits(!m), 0b01001101u);
+}
+
+TEST(Lanes, ComparisonsProduceMasks) {
+  Float<4> a;
+  for (int i = 0; i < 4; ++i) a.set(i, float(i));
+  EXPECT_EQ(bits(a < Float<4>(2.0f)), 0b0011u);
+  EXPECT_EQ(bits(a >= Float<4>(2.0f)), 0b1100u);
+  EXPECT_EQ(bits(a == Float<4>(1.0f)), 0b0010u);
+  EXPECT_EQ(bits(isNan(Float<4>(kNaN))), 0b1111u);
+}
+
+TEST(Lanes, QuadDerivativesAreCoarsePerQuad) {
+  // v = 3x + 5y over two quads laid out (0,0), (1,0), (0,1), (1,1).
+  Float<8> v;
+  for (int q = 0; q < 2; ++q) {
+    for (int i = 0; i < 4; ++i) v.set(4 * q + i, float(3 * (i & 1) + 5 * (i >> 1) + 100 * q));
+  }
+  const Float<8> dx = ddx(v), dy = ddyImage(v);
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_EQ(dx[i], 3.0f);
+    EXPECT_EQ(dy[i], 5.0f);
+  }
+}
+
+TEST(Lanes, IntConversionsTruncateTowardZero) {
+  Float<4> a;
+  a.set(0, 1.7f);
+  a.set(1, -1.7f);
+  a.set(2, 2.0f);
+  a.set(3, -0.2f);
+  const Int<4> i = toInt(a);
+  EXPECT_EQ(i[0], 1);
+  EXPECT_EQ(i[1], -1);
+  EXPECT_EQ(i[2], 2);
+  EXPECT_EQ(i[3], 0);
+  EXPECT_EQ(toFloat(i)[1], -1.0f);
+  EXPECT_EQ(bitcastToInt(Float<4>(1.0f))[0], 0x3f800000);
+}
+
+}  // namespace
+}  // namespace tessera::simd

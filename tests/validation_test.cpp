@@ -1,0 +1,289 @@
+// API misuse: every bad input throws tessera::Error with the documented code and
+// a message naming the problem, and nothing is drawn when a draw throws.
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <functional>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <tessera/tessera.hpp>
+
+#include "render_test_util.hpp"
+
+namespace tessera {
+namespace {
+
+constexpr int kS = 16;
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return s;
+}
+
+// Runs f, which must throw Error with `code` and a message mentioning every one of
+// `words` (case-insensitive).
+void expectError(const std::function<void()>& f, ErrorCode code, std::initializer_list<const char*> words,
+                 const std::string& what) {
+  try {
+    f();
+  } catch (const Error& e) {
+    EXPECT_EQ(int(e.code()), int(code))
+        << what << ": code " << toString(e.code()) << ", message: " << e.what();
+    const std::string m = lower(e.what());
+    for (const char* w : words)
+      EXPECT_NE(m.find(lower(w)), std::string::npos)
+          << what << ": message '" << e.what() << "' does not mention '" << w << "'";
+    return;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << what << ": threw a non-tessera exception: " << e.what();
+    return;
+  }
+  ADD_FAILURE() << what << ": did not throw";
+}
+
+// A valid draw of a full-target quad (6 vertices, attribute 0 at binding 0) into a colour
+// target cleared to a sentinel and a depth/stencil target; each case breaks one thing.
+struct Fixture {
+  ColorTarget color{kS, kS};
+  DepthStencilTarget ds{kS, kS, DepthFormat::D24_UNorm_S8_UInt};
+  Framebuffer fb{{&color}, &ds};
+  PipelineState state;
+  std::vector<Vec4f> quad = {{-1, -1, 0, 1}, {1, -1, 0, 1}, {1, 1, 0, 1},
+                             {-1, -1, 0, 1}, {1, 1, 0, 1},  {-1, 1, 0, 1}};
+  Buffer vertices = test::makeBuffer(quad);
+  Buffer indices = Buffer::from(std::vector<uint32_t>{0, 1, 2, 3, 4, 5});
+  VertexInputs inputs;
+  DrawArgs args;
+  test::PassThroughVs<0> vs;
+  test::ConstantColorFs fs{{1, 0, 0, 1}};
+  ShaderSet shaders = bindShaders(vs, fs);
+  Renderer renderer;
+
+  Fixture() {
+    color.clear({0.2f, 0.4f, 0.6f, 0.8f});
+    ds.clear(0.5f, 3);
+    inputs.bindings = {{16, VertexRate::PerVertex, 1}};
+    inputs.buffers = {&vertices};
+    inputs.attributes = {{0, 0, VertexFormat::Float4, 0}};
+    state.depth.testEnable = true;
+    state.depth.compare = CompareOp::Always;
+    state.stencil.enable = true;
+    state.stencil.front.passOp = state.stencil.back.passOp = StencilOp::Replace;
+    state.stencil.front.reference = state.stencil.back.reference = 9;
+    args.count = 6;
+  }
+  void draw() { renderer.draw(fb, state, inputs, shaders, args); }
+  void expectUntouched(const std::string& what) {
+    const std::vector<uint8_t> rgba = color.toRGBA8();
+    int changed = 0;
+    for (int y = 0; y < kS; ++y)
+      for (int x = 0; x < kS; ++x) {
+        const uint8_t* p = &rgba[size_t(y * kS + x) * 4];
+        changed += p[0] != 51 || p[1] != 102 || p[2] != 153 || p[3] != 204 || ds.stencil(x, y) != 3 ||
+                   ds.depthRow(y)[x] != ds.encodeDepth(0.5f);
+      }
+    EXPECT_EQ(changed, 0) << what << ": pixels changed by a draw that threw";
+  }
+};
+
+// Applies `breakIt` to a fresh fixture, expects the draw to throw, and that no pixel changed.
+void expectDrawError(const std::function<void(Fixture&)>& breakIt, ErrorCode code,
+                     std::initializer_list<const char*> words, const std::string& what) {
+  Fixture f;
+  breakIt(f);
+  expectError([&] { f.draw(); }, code, words, what);
+  f.expectUntouched(what);
+}
+
+TEST(ValidationTest, TheUnbrokenFixtureDraws) {
+  // Guards every case below: without the breakage, the same draw succeeds and writes pixels.
+  Fixture f;
+  f.draw();
+  EXPECT_EQ(test::red8(f.color, 5, 5), 255);
+  EXPECT_EQ(f.ds.stencil(5, 5), 9);
+}
+
+TEST(ValidationTest, IndexedDrawPastTheEndOfTheIndexBufferThrowsOutOfRange) {
+  expectDrawError(
+      [](Fixture& f) {
+        f.inputs.indexBuffer = &f.indices;
+        f.args.indexed = true;
+        f.args.count = 9;
+      },
+      ErrorCode::OutOfRange, {"index"}, "9 indices of 6");
+  expectDrawError(
+      [](Fixture& f) {
+        f.inputs.indexBuffer = &f.indices;
+        f.args.indexed = true;
+        f.args.first = 4;
+        f.args.count = 3;
+      },
+      ErrorCode::OutOfRange, {"index"}, "indices 4..6 of 6");
+  expectDrawError(
+      [](Fixture& f) {
+        f.inputs.indexBuffer = &f.indices;
+        f.inputs.indexOffset = 8;
+        f.args.indexed = true;
+      },
+      ErrorCode::OutOfRange, {"index"}, "6 indices after an 8-byte offset");
+}
+
+TEST(ValidationTest, IndexThatReadsAVertexPastTheEndOfItsBufferThrowsOutOfRange) {
+  static const Buffer bad = Buffer::from(std::vector<uint32_t>{0, 1, 2, 3, 4, 6});
+  expectDrawError(
+      [](Fixture& f) {
+        f.inputs.indexBuffer = &bad;
+        f.args.indexed = true;
+      },
+      ErrorCode::OutOfRange, {"buffer"}, "index 6 of 6 vertices");
+  expectDrawError(
+      [](Fixture& f) {
+        f.inputs.indexBuffer = &f.indices;
+        f.args.indexed = true;
+        f.args.baseVertex = 1;
+      },
+      ErrorCode::OutOfRange, {"buffer"}, "baseVertex 1 moves index 5 past the end");
+  expectDrawError(
+      [](Fixture& f) {
+        f.inputs.indexBuffer = &f.indices;
+        f.args.indexed = true;
+        f.args.baseVertex = -1;
+      },
+      ErrorCode::OutOfRange, {"baseVertex"}, "baseVertex -1 makes index 0 negative");
+  expectDrawError([](Fixture& f) { f.args.count = 7; }, ErrorCode::OutOfRange, {"buffer"}, "7 vertices of 6");
+  expectDrawError([](Fixture& f) { f.args.first = 3; }, ErrorCode::OutOfRange, {"buffer"},
+                  "vertices 3..8 of 6");
+}
+
+TEST(ValidationTest, PerInstanceAttributePastTheEndOfItsBufferThrowsOutOfRange) {
+  static const Buffer two = test::makeBuffer({{0, 0, 0, 0}, {0, 0, 0, 0}});
+  expectDrawError(
+      [](Fixture& f) {
+        f.inputs.bindings.push_back({16, VertexRate::PerInstance, 1});
+        f.inputs.buffers.push_back(&two);
+        f.inputs.attributes.push_back({1, 1, VertexFormat::Float4, 0});
+        f.args.instanceCount = 3;
+      },
+      ErrorCode::OutOfRange, {"buffer"}, "instance 2 of 2 elements");
+}
+
+TEST(ValidationTest, AttributeOffsetPlusSizePastTheStrideThrows) {
+  Fixture f;
+  f.inputs.attributes[0].offset = 8;  // 8 + 16 bytes of Float4 > stride 16
+  expectError([&] { f.draw(); }, ErrorCode::OutOfRange, {"offset", "stride"}, "offset 8 + 16 > 16");
+  f.expectUntouched("offset past stride");
+}
+
+TEST(ValidationTest, BadVertexLayoutsThrowInvalidArgument) {
+  expectDrawError(
+      [](Fixture& f) {
+        f.inputs.bindings[0].rate = VertexRate::PerInstance, f.inputs.bindings[0].divisor = 0;
+      },
+      ErrorCode::InvalidArgument, {"divisor"}, "divisor 0");
+  expectDrawError([](Fixture& f) { f.inputs.buffers[0] = nullptr; }, ErrorCode::InvalidArgument, {"null"},
+                  "null buffer");
+  expectDrawError(
+      [](Fixture& f) {
+        f.inputs.attributes.push_back({0, 0, VertexFormat::Float2, 0});
+      },
+      ErrorCode::InvalidArgument, {"location"}, "location used twice");
+  expectDrawError([](Fixture& f) { f.inputs.attributes[0].location = kMaxVertexAttributes; },
+                  ErrorCode::InvalidArgument, {"location"}, "location 16");
+  expectDrawError([](Fixture& f) { f.args.indexed = true; }, ErrorCode::InvalidArgument, {"index buffer"},
+                  "indexed draw without an index buffer");
+  expectDrawError([](Fixture& f) { f.shaders = ShaderSet{}; }, ErrorCode::InvalidArgument, {"shader"},
+                  "no shaders");
+}
+
+TEST(ValidationTest, MismatchedTargetSizesThrowMismatch) {
+  {
+    Fixture f;
+    DepthStencilTarget small(kS / 2, kS, DepthFormat::D24_UNorm_S8_UInt);
+    f.fb.depthStencil = &small;
+    expectError([&] { f.draw(); }, ErrorCode::Mismatch, {"framebuffer"}, "depth 8x16 with colour 16x16");
+    f.expectUntouched("depth size mismatch");
+  }
+  {
+    Fixture f;
+    ColorTarget other(kS, kS + 1);
+    other.clear({0, 0, 0, 0});
+    f.fb.colors.push_back(&other);
+    expectError([&] { f.draw(); }, ErrorCode::Mismatch, {"framebuffer"}, "colour 16x17 with colour 16x16");
+    f.expectUntouched("colour size mismatch");
+    EXPECT_EQ(test::red8(other, 1, 1), 0);
+  }
+}
+
+TEST(ValidationTest, OutOfRangeEnumValuesThrowInvalidArgumentNamingTheField) {
+  struct Case {
+    const char* word;
+    std::function<void(Fixture&)> breakIt;
+  };
+  const Case cases[] = {
+      {"topology", [](Fixture& f) { f.state.topology = Topology(200); }},
+      {"convention", [](Fixture& f) { f.state.raster.convention = Convention(9); }},
+      {"cullMode", [](Fixture& f) { f.state.raster.cullMode = CullMode(7); }},
+      {"frontFace", [](Fixture& f) { f.state.raster.frontFace = FrontFace(5); }},
+      {"provokingVertex", [](Fixture& f) { f.state.raster.provokingVertex = ProvokingVertex(4); }},
+      {"compare", [](Fixture& f) { f.state.depth.compare = CompareOp(99); }},
+      {"passOp", [](Fixture& f) { f.state.stencil.back.passOp = StencilOp(42); }},
+      {"compare", [](Fixture& f) { f.state.stencil.front.compare = CompareOp(8); }},
+      {"srcColor",
+       [](Fixture& f) {
+         f.state.blend.targets[0].enable = true;
+         f.state.blend.targets[0].srcColor = BlendFactor(77);
+       }},
+      {"alphaOp",
+       [](Fixture& f) {
+         f.state.blend.targets[0].enable = true;
+         f.state.blend.targets[0].alphaOp = BlendOp(5);
+       }},
+      {"format", [](Fixture& f) { f.inputs.attributes[0].format = VertexFormat(250); }},
+      {"rate", [](Fixture& f) { f.inputs.bindings[0].rate = VertexRate(3); }},
+      {"indexType",
+       [](Fixture& f) {
+         f.inputs.indexBuffer = &f.indices;
+         f.inputs.indexType = IndexType(9);
+         f.args.indexed = true;
+       }},
+  };
+  for (const Case& c : cases) expectDrawError(c.breakIt, ErrorCode::InvalidArgument, {c.word}, c.word);
+}
+
+TEST(ValidationTest, ZeroSizedOrNonFiniteViewportThrowsInvalidArgument) {
+  expectDrawError([](Fixture& f) { f.state.viewport = Viewport{0, 0, 0, kS, 0, 1}; },
+                  ErrorCode::InvalidArgument, {"viewport"}, "viewport width 0");
+  expectDrawError([](Fixture& f) { f.state.viewport = Viewport{0, 0, kS, 0, 0, 1}; },
+                  ErrorCode::InvalidArgument, {"viewport"}, "viewport height 0");
+  expectDrawError([](Fixture& f) { f.state.viewport = Viewport{0, 0, -4, kS, 0, 1}; },
+                  ErrorCode::InvalidArgument, {"viewport"}, "negative viewport width");
+  expectDrawError([](Fixture& f) { f.state.viewport = Viewport{0, 0, kS, kS, 0, 1.5f}; },
+                  ErrorCode::InvalidArgument, {"depth"}, "depth range beyond 1");
+}
+
+TEST(ValidationTest, TargetsOfZeroNegativeOrTooLargeSizeThrow) {
+  expectError([] { ColorTarget t(0, 10); }, ErrorCode::InvalidArgument, {"0"}, "ColorTarget(0, 10)");
+  expectError([] { ColorTarget t(10, 0); }, ErrorCode::InvalidArgument, {"0"}, "ColorTarget(10, 0)");
+  expectError([] { ColorTarget t(-3, 10); }, ErrorCode::InvalidArgument, {"-3"}, "ColorTarget(-3, 10)");
+  expectError([] { ColorTarget t(kMaxTargetSize + 1, 1); }, ErrorCode::LimitExceeded, {"16385"},
+              "ColorTarget too wide");
+  expectError([] { ColorTarget t(1, kMaxTargetSize + 1); }, ErrorCode::LimitExceeded, {"16385"},
+              "ColorTarget too tall");
+  expectError([] { ColorTarget t(4, 4, ColorFormat(17)); }, ErrorCode::InvalidArgument, {"format"},
+              "ColorFormat 17");
+  expectError([] { DepthStencilTarget t(10, 0); }, ErrorCode::InvalidArgument, {"0"},
+              "DepthStencilTarget(10, 0)");
+  expectError([] { DepthStencilTarget t(kMaxTargetSize + 1, 2); }, ErrorCode::LimitExceeded, {"16385"},
+              "DepthStencilTarget too wide");
+  expectError([] { DepthStencilTarget t(4, 4, DepthFormat(6)); }, ErrorCode::InvalidArgument, {"format"},
+              "DepthFormat 6");
+  // The limit itself is allowed.
+  EXPECT_NO_THROW(ColorTarget(kMaxTargetSize, 1));
+}
+
+}  // namespace
+}  // namespace tessera
