@@ -169,6 +169,15 @@ TEST(ValidationTest, PerInstanceAttributePastTheEndOfItsBufferThrowsOutOfRange) 
         f.args.instanceCount = 3;
       },
       ErrorCode::OutOfRange, {"buffer"}, "instance 2 of 2 elements");
+  // firstInstance is added after the divide: instance 0 of firstInstance 2 reads element 2.
+  expectDrawError(
+      [](Fixture& f) {
+        f.inputs.bindings.push_back({16, VertexRate::PerInstance, 2});
+        f.inputs.buffers.push_back(&two);
+        f.inputs.attributes.push_back({1, 1, VertexFormat::Float4, 0});
+        f.args.firstInstance = 2;
+      },
+      ErrorCode::OutOfRange, {"buffer"}, "firstInstance 2 with divisor 2 reads element 2 of 2");
 }
 
 TEST(ValidationTest, AttributeOffsetPlusSizePastTheStrideThrows) {

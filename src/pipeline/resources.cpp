@@ -111,19 +111,6 @@ DepthStencilTarget::DepthStencilTarget(int width, int height, DepthFormat format
   if (hasStencil(format)) stencil_.resize(size_t(width) * size_t(height));
 }
 
-uint32_t DepthStencilTarget::encodeDepth(float z) const {
-  // Callers pass z clamped to [0, 1]; NaN is treated as 0.
-  if (!(z > 0.0f)) z = 0.0f;
-  if (z > 1.0f) z = 1.0f;
-  switch (format_) {
-    case DepthFormat::D16_UNorm: return uint32_t(std::floor(double(z) * 65535.0 + 0.5));
-    case DepthFormat::D24_UNorm_S8_UInt: return uint32_t(std::floor(double(z) * 16777215.0 + 0.5));
-    case DepthFormat::D32_Float:
-    case DepthFormat::D32_Float_S8_UInt: return std::bit_cast<uint32_t>(z);
-  }
-  return 0;
-}
-
 float DepthStencilTarget::decodeDepth(uint32_t stored) const {
   switch (format_) {
     case DepthFormat::D16_UNorm: return float(double(stored) / 65535.0);

@@ -29,7 +29,10 @@ void interpolateTriangle(const TriangleSetup& t, const F l[3], int varyingCount,
       case Interpolation::Flat: in.varyings[k] = F(flat[k]); break;
     }
   }
-  z = b0 * F(t.z[0]) + b1 * F(t.z[1]) + b2 * F(t.z[2]) + F(t.depthBias);
+  // Relative to vertex 0, so that a triangle of constant depth gets exactly
+  // that depth (the three weights do not sum to exactly 1 in float).
+  const F z0(t.z[0]);
+  z = z0 + b1 * (F(t.z[1]) - z0) + b2 * (F(t.z[2]) - z0) + F(t.depthBias);
   in.fragCoord.z = z;
   in.fragCoord.w = sum * invArea;
 }

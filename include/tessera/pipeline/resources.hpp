@@ -120,8 +120,22 @@ class DepthStencilTarget {
   void clearDepth(float depth);
   void clearStencil(uint8_t stencil);
 
-  // The stored word for window depth z in [0, 1] (quantised for fixed point).
-  uint32_t encodeDepth(float z) const;
+  // The stored word for window depth z in [0, 1] (quantised for fixed point:
+  // round(z (2^n - 1)), computed in double so that 24-bit values are exact).
+  // Inline: the depth test calls it for every fragment.
+  uint32_t encodeDepth(float z) const {
+    if (!(z > 0.0f)) z = 0.0f;  // also maps NaN and -0 to +0
+    if (z > 1.0f) z = 1.0f;
+    switch (format_) {
+      case DepthFormat::D16_UNorm: return uint32_t(double(z) * 65535.0 + 0.5);
+      case DepthFormat::D24_UNorm_S8_UInt: return uint32_t(double(z) * 16777215.0 + 0.5);
+      case DepthFormat::D32_Float:
+      case DepthFormat::D32_Float_S8_UInt: break;
+    }
+    uint32_t bits;
+    std::memcpy(&bits, &z, 4);
+    return bits;
+  }
   float decodeDepth(uint32_t stored) const;
 
  private:

@@ -65,7 +65,8 @@ struct DepthState {
   bool writeEnable = true;  // only when testEnable (OpenGL: no depth writes without the test)
   CompareOp compare = CompareOp::Less;
   // Polygon offset: o = slope * max(|dz/dx|, |dz/dy|) + constant * r, r the format's
-  // smallest resolvable difference; clamped to +-clamp when clamp != 0.
+  // smallest resolvable difference. A positive clamp caps o from above, a
+  // negative one from below, 0 means no clamp (Direct3D / OpenGL 4.6).
   float biasConstant = 0, biasSlope = 0, biasClamp = 0;
 };
 
