@@ -23,6 +23,7 @@ if(TESSERA_SANITIZE)
 endif()
 
 find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)  # libjpeg-turbo (docs/adr/0005-jpeg-libjpeg-turbo.md)
 find_package(Threads REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
@@ -31,7 +32,7 @@ file(GLOB_RECURSE TESSERA_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER TESSERA_SOURCES EXCLUDE REGEX "_test\\.cpp$|_bench\\.cpp$|/src/tools/")
 add_library(tessera STATIC ${TESSERA_SOURCES})
 target_include_directories(tessera PUBLIC include PRIVATE src)
-target_link_libraries(tessera PUBLIC PNG::PNG Threads::Threads)
+target_link_libraries(tessera PUBLIC PNG::PNG JPEG::JPEG Threads::Threads)
 
 # The command-line tool.
 file(GLOB TESSERA_TOOL_SOURCES CONFIGURE_DEPENDS src/tools/tessera/*.cpp)

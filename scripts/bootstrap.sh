@@ -7,6 +7,7 @@ set -euo pipefail
 packages=(
   g++ cmake ninja-build pkg-config
   libpng-dev            # PNG reading and writing (docs/adr/0002-png-libpng.md)
+  libjpeg62-turbo-dev   # JPEG reading (docs/adr/0005-jpeg-libjpeg-turbo.md)
   libcli11-dev          # the tessera program's command line (docs/adr/0003-cli11.md)
   libfmt-dev
   libgtest-dev          # tests (docs/adr/0004-googletest-benchmark.md)

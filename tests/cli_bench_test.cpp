@@ -48,7 +48,7 @@ std::string field(const std::string& json, const std::string& key) {
 }
 
 TEST(CliBench, JsonLineHasGlpeersFields) {
-  const RunResult r = run("bench W1 --frames 1 --warmup 0 --size 64x36 --json 2>/dev/null");
+  const RunResult r = run("bench W1 --frames 1 --warmup 0 --size 64x36 --threads 1 --json 2>/dev/null");
   ASSERT_EQ(r.exitCode, 0) << r.out;
   // One JSON object on one line, nothing else on stdout.
   ASSERT_FALSE(r.out.empty());
@@ -61,7 +61,7 @@ TEST(CliBench, JsonLineHasGlpeersFields) {
   EXPECT_EQ(field(r.out, "frames"), "1");
   EXPECT_EQ(field(r.out, "warmup"), "0");
   EXPECT_EQ(field(r.out, "threads"), "1");
-  EXPECT_EQ(field(r.out, "renderer"), "\"tessera reference\"");
+  EXPECT_EQ(field(r.out, "renderer"), "\"tessera\"");
   for (const char* key : {"median_ms", "min_ms", "max_ms", "throughput"}) {
     const std::string value = field(r.out, key);
     ASSERT_FALSE(value.empty()) << key << " missing in " << r.out;

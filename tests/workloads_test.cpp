@@ -1,11 +1,12 @@
 // The benchmark workloads against the llvmpipe reference images (tests/data/peer/, copied from
-// shared/peer/reference/): W1 and W2 must match every pixel, W4 within PSNR 40 dB plus the centre-pixel
-// check of WORKLOADS.md. One full-size frame per workload: the reference path takes seconds for W4.
+// shared/peer/reference/): W1 and W2 must match every pixel, W3 and W4 within PSNR 40 dB plus W3's
+// tolerance and horizon band and W4's centre-pixel check of WORKLOADS.md. One full-size frame per workload: the reference path takes seconds for W4.
 #include "bench/workloads.hpp"
 
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include <tessera/image/diff.hpp>
 #include <tessera/image/image.hpp>
 #include <tessera/image/png.hpp>
+#include <tessera/texture/texture.hpp>
 
 namespace tessera::bench {
 namespace {
@@ -61,8 +63,7 @@ void expectEveryPixel(const Image8& image, uint8_t r, uint8_t g, uint8_t b, uint
 }
 
 TEST(Workloads, IdsAndWorkCounts) {
-  EXPECT_EQ(workloadIds(), (std::vector<std::string>{"W1", "W2", "W4"}));
-  EXPECT_EQ(makeWorkload("W3"), nullptr);
+  EXPECT_EQ(workloadIds(), (std::vector<std::string>{"W1", "W2", "W3", "W4"}));
   EXPECT_EQ(makeWorkload("W5"), nullptr);
   EXPECT_EQ(makeWorkload("w1"), nullptr);
 
@@ -78,6 +79,14 @@ TEST(Workloads, IdsAndWorkCounts) {
   const auto w2 = makeWorkload("W2", {64, 36});
   EXPECT_EQ(w2->name(), "overdraw-blend");
   EXPECT_EQ(w2->workPerFrame(), 16.0 * 64 * 36);
+
+  const auto w3 = makeWorkload("W3", {64, 36});
+  ASSERT_NE(w3, nullptr);
+  EXPECT_EQ(w3->id(), "W3");
+  EXPECT_EQ(w3->name(), "texture-trilinear");
+  EXPECT_EQ(w3->unit(), "Mfrag/s");
+  EXPECT_DOUBLE_EQ(w3->workPerFrame(), 2039000.0 * (64.0 * 36.0) / (1920.0 * 1080.0));
+  EXPECT_DOUBLE_EQ(makeTexturedPlanes()->workPerFrame(), 2039000.0);
 
   const auto w4 = makeWorkload("W4", {64, 36, 8, 16});
   EXPECT_EQ(w4->name(), "triangles-1M");
@@ -128,6 +137,81 @@ TEST(Workloads, W2MatchesLlvmpipeExactly) {
                                 << ", e.g.\n"
                                 << firstDifferences(got, expected);
   EXPECT_EQ(workload->stats().fragmentsPassed, 16u * 1920u * 1080u);
+}
+
+// W3's texture and mip chain are WORKLOADS.md's formulas, bit for bit.
+TEST(Workloads, W3TextureAndMipChain) {
+  const Texture texture = makeW3Texture();
+  ASSERT_EQ(texture.levels(), 11);
+  EXPECT_EQ(texture.width(10), 1);
+  const std::span<const uint8_t> l0 = texture.levelData(0);
+  for (int y : {0, 7, 8, 513, 1023}) {
+    for (int x : {0, 9, 100, 1023}) {
+      const uint8_t* p = &l0[(size_t(y) * 1024 + size_t(x)) * 4];
+      EXPECT_EQ(p[0], (((x >> 3) ^ (y >> 3)) & 1) ? 230 : 40);
+      EXPECT_EQ(p[1], (x * 7 + y * 13) & 255);
+      EXPECT_EQ(p[2], (x ^ y) & 255);
+      EXPECT_EQ(p[3], 255);
+    }
+  }
+  for (int level = 1; level < 11; ++level) {
+    const std::span<const uint8_t> a = texture.levelData(level - 1), b = texture.levelData(level);
+    const int s = texture.width(level - 1), d = texture.width(level);
+    for (int y = 0; y < d; y += 7) {
+      for (int x = 0; x < d; x += 5) {
+        for (int c = 0; c < 4; ++c) {
+          const auto at = [&](int i, int j) { return int(a[(size_t(j) * s + size_t(i)) * 4 + c]); };
+          const int sum = at(2 * x, 2 * y) + at(2 * x + 1, 2 * y) + at(2 * x, 2 * y + 1) + at(2 * x + 1, 2 * y + 1);
+          ASSERT_EQ(int(b[(size_t(y) * d + size_t(x)) * 4 + c]), sum >> 2) << level << " " << x << " " << y;
+        }
+      }
+    }
+  }
+}
+
+TEST(Workloads, W3MatchesLlvmpipe) {
+  const auto workload = makeTexturedPlanes();
+  workload->renderFrame();
+  const Image8 got = imageOf(*workload);
+  const Image8 expected = reference("W3");
+  // llvmpipe filters RGBA8 with 8-bit fixed-point weights and one LOD per quad, tessera with float
+  // weights (and also one LOD per quad, from coarse derivatives); shared/peer/README.md says an exact
+  // trilinear matched llvmpipe within 3 per channel. Allowed: 3 per channel, exceeded by at most 0.5 %
+  // of the pixels (measured: 0.24 %), none beyond 8 (measured: 6), PSNR >= 40 dB (measured: 51.5).
+  constexpr int kTolerance = 3;
+  const ImageDiff diff = compareImages(got, expected, kTolerance);
+  std::printf("W3 vs llvmpipe: PSNR %.2f dB, max error %d, %lld pixels (%.3f %%) off by more than %d\n",
+              diff.psnr, diff.maxError, static_cast<long long>(diff.pixelsOverTolerance),
+              100.0 * diff.fractionOverTolerance(), kTolerance);
+  EXPECT_GE(diff.psnr, 40.0);
+  EXPECT_LE(diff.fractionOverTolerance(), 0.005) << "e.g.\n" << firstDifferences(got, expected, kTolerance);
+  EXPECT_LE(diff.maxError, 8);
+
+  // The horizon band of clear colour (26, 26, 38, 255) where the far plane clips both planes: rows
+  // 531-548 across the whole image; rows 530 and 549 only in the outermost 10 columns on each side
+  // (the planes' sides x = +-100); rows 529 and 550 nowhere.
+  const auto isClear = [&](int x, int y) {
+    const uint8_t* p = got.at(x, y);
+    return p[0] == 26 && p[1] == 26 && p[2] == 38 && p[3] == 255;
+  };
+  const auto clearCount = [&](int y, int x0, int x1) {
+    int n = 0;
+    for (int x = x0; x < x1; ++x) n += isClear(x, y) ? 1 : 0;
+    return n;
+  };
+  for (int y = 531; y <= 548; ++y) EXPECT_EQ(clearCount(y, 0, 1920), 1920) << "row " << y;
+  for (int y : {530, 549}) {
+    EXPECT_EQ(clearCount(y, 0, 10), 10) << "row " << y;
+    EXPECT_EQ(clearCount(y, 1910, 1920), 10) << "row " << y;
+    EXPECT_EQ(clearCount(y, 10, 1910), 0) << "row " << y;
+  }
+  for (int y : {529, 550}) EXPECT_EQ(clearCount(y, 0, 1920), 0) << "row " << y;
+
+  // WORKLOADS.md: 2,039,000 fragments (llvmpipe's occlusion query), no overdraw.
+  const PipelineStats& stats = workload->stats();
+  EXPECT_EQ(stats.fragmentsPassed + uint64_t(clearCount(530, 0, 1920)), stats.fragmentsPassed + 20u);
+  EXPECT_NEAR(double(stats.fragmentsPassed), 2039000.0, 200.0);
+  EXPECT_EQ(stats.depthFailed, 0u);
 }
 
 TEST(Workloads, W4MatchesLlvmpipeWithinPsnr40) {

@@ -17,6 +17,9 @@
 #include <tessera/pipeline/renderer.hpp>
 #include <tessera/pipeline/shader.hpp>
 #include <tessera/pipeline/state.hpp>
+#include <tessera/texture/sample.hpp>
+#include <tessera/texture/sampler.hpp>
+#include <tessera/texture/texture.hpp>
 
 namespace tessera::bench {
 
@@ -275,9 +278,114 @@ class SphereWorkload final : public Workload {
   ShaderSet shaders_;
 };
 
+// ---- W3: two textured planes, trilinear filtering -----------------------------------------------------
+
+// Fragments WORKLOADS.md counts at 1920x1080 (glpeer's occlusion query): 98.3 % of the screen.
+constexpr double kW3Fragments = 2039000.0;
+
+// The world position's xz, halved, is the texture coordinate: glpeer's VS_TEX (v_uv = a_pos.xz * 0.5).
+struct TexturedVertexShader {
+  static constexpr int kVaryingCount = 2;
+  Mat4<float> mvp;
+  template <class F> void operator()(const VertexInput<F>& in, VertexOutput<F>& out) const {
+    const Vec4<F>& p = in.attributes[0];
+    out.position = mvp * Vec4<F>(p.x, p.y, p.z, F(1.0f));
+    out.varyings[0] = p.x * F(0.5f);
+    out.varyings[1] = p.z * F(0.5f);
+  }
+};
+
+// The fragment colour is the filtered texel (glpeer's FS_TEX: texture(u_tex, v_uv)).
+struct TexturedFragmentShader {
+  const Texture* texture = nullptr;
+  Sampler sampler;
+  template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
+    out.colors[0] = sample(*texture, sampler, Vec2<F>(in.varyings[0], in.varyings[1]), in);
+  }
+};
+
+// glpeer's plane(): corners a = (x0, z1), b = (x1, z1), c = (x1, z0), d = (x0, z0) at height y, as the
+// triangles (a, b, c), (a, c, d) (normal +y) or (a, c, b), (a, d, c) (normal -y): both split along the
+// diagonal from (x0, y, z1) to (x1, y, z0).
+void appendPlane(std::vector<float>& v, float y, float x0, float x1, float z0, float z1, bool facingUp) {
+  const float corners[4][3] = {{x0, y, z1}, {x1, y, z1}, {x1, y, z0}, {x0, y, z0}};
+  constexpr int kUp[6] = {0, 1, 2, 0, 2, 3}, kDown[6] = {0, 2, 1, 0, 3, 2};
+  for (int i = 0; i < 6; ++i) {
+    const float* c = corners[facingUp ? kUp[i] : kDown[i]];
+    v.insert(v.end(), {c[0], c[1], c[2]});
+  }
+}
+
+class TexturedPlanesWorkload final : public Workload {
+ public:
+  TexturedPlanesWorkload(int width, int height)
+      : Workload("W3", "texture-trilinear", "Mfrag/s",
+                 kW3Fragments * (double(width) * double(height)) / (double(kDefaultWidth) * kDefaultHeight),
+                 width, height),
+        texture_(makeW3Texture()) {
+    std::vector<float> positions;
+    appendPlane(positions, -1.0f, -100.0f, 100.0f, -200.0f, 0.5f, true);   // floor, faces +y
+    appendPlane(positions, +1.0f, -100.0f, 100.0f, -200.0f, 0.5f, false);  // ceiling, faces -y
+    vertices_ = Buffer::from(positions);
+    inputs_.bindings = {VertexBinding{3 * sizeof(float)}};
+    inputs_.buffers = {&vertices_};
+    inputs_.attributes = {VertexAttribute{0, 0, VertexFormat::Float3, 0}};
+
+    state_.topology = Topology::TriangleList;
+    state_.raster.cullMode = CullMode::None;
+    state_.depth.testEnable = true;
+    state_.depth.writeEnable = true;
+    state_.depth.compare = CompareOp::Less;
+
+    // As W4: proj * view built in double, rounded to float once (glpeer's u_mvp).
+    const double fovy = 60.0 * std::numbers::pi / 180.0;
+    const Mat4<double> projection = perspective(fovy, double(width) / double(height), 0.1, 100.0);
+    const Mat4<double> view = lookAt(Vec3d{0, 0, 0}, Vec3d{0, 0, -1}, Vec3d{0, 1, 0});
+    vertexShader_.mvp = Mat4<float>(projection * view);
+    // LINEAR_MIPMAP_LINEAR, LINEAR, REPEAT, no anisotropy.
+    fragmentShader_.texture = &texture_;
+    fragmentShader_.sampler = Sampler::trilinear(AddressMode::Repeat);
+    shaders_ = bindShaders(vertexShader_, fragmentShader_);
+  }
+
+ protected:
+  void draw() override {
+    DrawArgs args;
+    args.count = 12;  // 4 triangles in one batch, as glpeer draws them
+    renderer_.draw(framebuffer_, state_, inputs_, shaders_, args);
+  }
+
+ private:
+  Texture texture_;
+  Buffer vertices_;
+  VertexInputs inputs_;
+  PipelineState state_;
+  TexturedVertexShader vertexShader_;
+  TexturedFragmentShader fragmentShader_;
+  ShaderSet shaders_;
+};
+
 }  // namespace
 
-std::vector<std::string> workloadIds() { return {"W1", "W2", "W4"}; }
+Texture makeW3Texture() {
+  constexpr int kSize = 1024;
+  Texture texture = Texture::make2D(TextureFormat::RGBA8_UNorm, kSize, kSize, 0);  // 11 levels
+  std::vector<uint8_t> texels(size_t(kSize) * kSize * 4);
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      uint8_t* p = &texels[(size_t(y) * kSize + size_t(x)) * 4];
+      p[0] = (((x >> 3) ^ (y >> 3)) & 1) ? 230 : 40;
+      p[1] = uint8_t((x * 7 + y * 13) & 255);
+      p[2] = uint8_t((x ^ y) & 255);
+      p[3] = 255;
+    }
+  }
+  texture.upload(0, texels.data(), texels.size());  // row y = 0 is the t = 0 row
+  texture.generateMipmaps(MipmapFilter::TruncatingBox8);  // (a + b + c + d) >> 2 per channel
+  return texture;
+}
+
+std::vector<std::string> workloadIds() { return {"W1", "W2", "W3", "W4"}; }
 
 std::unique_ptr<Workload> makeOverdrawOpaque(int width, int height) {
   return std::make_unique<OverdrawWorkload>(false, width, height);
@@ -287,6 +395,10 @@ std::unique_ptr<Workload> makeOverdrawBlend(int width, int height) {
   return std::make_unique<OverdrawWorkload>(true, width, height);
 }
 
+std::unique_ptr<Workload> makeTexturedPlanes(int width, int height) {
+  return std::make_unique<TexturedPlanesWorkload>(width, height);
+}
+
 std::unique_ptr<Workload> makeTriangles1M(int width, int height, int stacks, int slices) {
   return std::make_unique<SphereWorkload>(width, height, stacks, slices);
 }
@@ -294,6 +406,7 @@ std::unique_ptr<Workload> makeTriangles1M(int width, int height, int stacks, int
 std::unique_ptr<Workload> makeWorkload(std::string_view id, const WorkloadOptions& options) {
   if (id == "W1") return makeOverdrawOpaque(options.width, options.height);
   if (id == "W2") return makeOverdrawBlend(options.width, options.height);
+  if (id == "W3") return makeTexturedPlanes(options.width, options.height);
   if (id == "W4") return makeTriangles1M(options.width, options.height, options.stacks, options.slices);
   return nullptr;
 }

@@ -1,8 +1,10 @@
 // The benchmark workloads of shared/bench/WORKLOADS.md, drawn through the public API:
 //   W1 overdraw-opaque  16 full-screen quads, nearest first, depth test LESS (depth rejection);
 //   W2 overdraw-blend   the same quads back to front, blending SRC_ALPHA / ONE_MINUS_SRC_ALPHA (fill rate);
+//   W3 texture-trilinear  floor and ceiling planes with the 1024^2 procedural texture, LINEAR_MIPMAP_LINEAR
+//                       (texture filtering rate);
 //   W4 triangles-1M     a 512 x 1024 UV sphere, back faces culled, per-pixel Blinn-Phong (geometry rate).
-// W3 (texturing) and W5 (4x MSAA, shadow map) need features the renderer does not have yet.
+// W5 (4x MSAA, shadow map) needs features the renderer does not have yet.
 //
 // A workload builds everything that is not part of a frame (buffers, shaders, state, targets) when it is
 // made, so that renderFrame() times exactly what WORKLOADS.md times: the clear and the draws.
@@ -16,6 +18,7 @@
 #include <tessera/pipeline/renderer.hpp>
 #include <tessera/pipeline/resources.hpp>
 #include <tessera/pipeline/stats.hpp>
+#include <tessera/texture/texture.hpp>
 
 namespace tessera::bench {
 
@@ -47,7 +50,8 @@ class Workload {
   // stats() describes the last frame.
   void renderFrame();
 
-  // The work one frame does, in unit(): fragments for W1/W2 (16 per pixel), triangles submitted for W4.
+  // The work one frame does, in unit(): fragments for W1/W2 (16 per pixel), W3's 2,039,000 fragments
+  // (scaled by the pixel count at other sizes), triangles submitted for W4.
   double workPerFrame() const { return workPerFrame_; }
   // The throughput unit glpeer reports for this workload ("Mfrag/s" or "Mtri/s"); work / 1e6 per second.
   const std::string& unit() const { return unit_; }
@@ -55,6 +59,9 @@ class Workload {
   const ColorTarget& color() const { return color_; }
   const DepthStencilTarget& depth() const { return depth_; }
   const PipelineStats& stats() const { return renderer_.stats(); }
+  // Threads of the renderer (<= 0: TESSERA_THREADS, else the machine's); the image does not depend on it.
+  void setThreads(int threads) { renderer_.setThreadCount(threads); }
+  int threads() const { return renderer_.threadCount(); }
   int width() const { return color_.width(); }
   int height() const { return color_.height(); }
 
@@ -73,15 +80,21 @@ class Workload {
   double workPerFrame_;
 };
 
-// The workloads implemented here, in order ("W1", "W2", "W4").
+// The workloads implemented here, in order ("W1", "W2", "W3", "W4").
 std::vector<std::string> workloadIds();
 
-// Makes workload `id` ("W1", "W2" or "W4"); nullptr for any other name. Throws tessera::Error for a size
+// Makes workload `id` ("W1", "W2", "W3" or "W4"); nullptr for any other name. Throws tessera::Error for a size
 // the targets refuse, or a sphere with fewer than 1 stack or slice.
 std::unique_ptr<Workload> makeWorkload(std::string_view id, const WorkloadOptions& options = {});
 
 std::unique_ptr<Workload> makeOverdrawOpaque(int width = kDefaultWidth, int height = kDefaultHeight);
 std::unique_ptr<Workload> makeOverdrawBlend(int width = kDefaultWidth, int height = kDefaultHeight);
+// W3 at any target size (the aspect follows the target, as W4's).
+std::unique_ptr<Workload> makeTexturedPlanes(int width = kDefaultWidth, int height = kDefaultHeight);
+// W3's texture (also W5's floor): 1024 x 1024 RGBA8, texel (x, y) = ((((x >> 3) ^ (y >> 3)) & 1) ? 230 : 40,
+// (7x + 13y) & 255, (x ^ y) & 255, 255), row y = 0 the t = 0 row, and the full 11-level chain with
+// (a + b + c + d) >> 2 per channel (MipmapFilter::TruncatingBox8).
+Texture makeW3Texture();
 // stacks >= 1 and slices >= 1 (else tessera::Error InvalidArgument); 2 * stacks * slices triangles.
 std::unique_ptr<Workload> makeTriangles1M(int width = kDefaultWidth, int height = kDefaultHeight,
                                           int stacks = kDefaultStacks, int slices = kDefaultSlices);

@@ -5,14 +5,21 @@
 #include <tessera/pipeline/renderer.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdlib>
+#include <string>
+#include <thread>
 #include <unordered_map>
 #include <vector>
+
+#include <tessera/core/error.hpp>
 
 #include "geometry/clipper.hpp"
 #include "geometry/primitive_assembly.hpp"
 #include "geometry/vertex_fetch.hpp"
 #include "output/fragment_backend.hpp"
+#include "pipeline/thread_pool.hpp"
 #include "pipeline/validate.hpp"
 #include "raster/rasterizer.hpp"
 #include "setup/triangle_setup.hpp"
@@ -48,6 +55,18 @@ setup::PixelRect drawRect(const PipelineState& s, const Viewport& vp, int width,
   return r;
 }
 
+// A triangle set up and waiting for the threaded back end, with the values
+// that interpolation reads from elsewhere in the single-threaded path.
+struct BinnedTriangle {
+  setup::TriangleSetup setup;
+  std::array<float, kMaxVaryings> flat;
+  uint32_t primitiveId;
+};
+
+bool isTriangleTopology(Topology t) {
+  return t == Topology::TriangleList || t == Topology::TriangleStrip || t == Topology::TriangleFan;
+}
+
 bool finitePosition(const float* v) {
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]);
 }
@@ -56,8 +75,10 @@ bool finitePosition(const float* v) {
 class DrawContext {
  public:
   DrawContext(const Framebuffer& fb, const PipelineState& state, const VertexInputs& inputs, const ShaderSet& shaders,
-              const DrawArgs& args, const pipeline::DrawExtent& extent, PipelineStats& stats)
-      : state_(state),
+              const DrawArgs& args, const pipeline::DrawExtent& extent, PipelineStats& stats,
+              pipeline::ThreadPool* pool)
+      : fb_(fb),
+        state_(state),
         inputs_(inputs),
         shaders_(shaders),
         args_(args),
@@ -94,6 +115,10 @@ class DrawContext {
     setup_.varyingCount = layout_.varyingCount;
     interp_.varyingCount = layout_.varyingCount;
     interp_.modes = shaders.table->interpolation.data();
+    if (pool && pool->threadCount() > 1 && isTriangleTopology(state.topology)) {
+      pool_ = pool;
+      batch_.reserve(kTriangleBatch);
+    }
   }
 
   void run() {
@@ -114,6 +139,7 @@ class DrawContext {
       }
       runSegment(begin, args_.count - begin);
     }
+    flushBatch();
   }
 
  private:
@@ -240,7 +266,51 @@ class DrawContext {
       case setup::SetupResult::Ok: break;
     }
     ++stats_.primitivesRasterized;
-    raster::rasterizeTriangle(t, interp_, backend_);
+    if (!pool_) {
+      raster::rasterizeTriangle(t, interp_, rect_, backend_);
+      return;
+    }
+    BinnedTriangle& b = batch_.emplace_back();
+    b.setup = t;
+    std::copy(interp_.flat, interp_.flat + layout_.varyingCount, b.flat.begin());
+    b.primitiveId = interp_.primitiveId;
+    if (batch_.size() == size_t(kTriangleBatch)) flushBatch();
+  }
+
+  // Renders the batched triangles: binned into screen tiles in submission
+  // order, then the tiles in parallel, each with its own back end and counters.
+  void flushBatch() {
+    if (batch_.empty()) return;
+    const int tilesX = (extent_.width + kTileSize - 1) / kTileSize;
+    const int tilesY = (extent_.height + kTileSize - 1) / kTileSize;
+    bins_.resize(size_t(tilesX) * size_t(tilesY));
+    for (auto& bin : bins_) bin.clear();
+    for (uint32_t i = 0; i < batch_.size(); ++i) {
+      const setup::PixelRect& r = batch_[i].setup.bounds;
+      for (int ty = r.y0 / kTileSize; ty <= (r.y1 - 1) / kTileSize; ++ty) {
+        for (int tx = r.x0 / kTileSize; tx <= (r.x1 - 1) / kTileSize; ++tx) bins_[size_t(ty * tilesX + tx)].push_back(i);
+      }
+    }
+    const int workers = pool_->threadCount();
+    std::vector<PipelineStats> workerStats(static_cast<size_t>(workers));
+    std::vector<output::FragmentBackend> backends;
+    backends.reserve(size_t(workers));
+    for (int w = 0; w < workers; ++w) {
+      backends.emplace_back(fb_, state_, shaders_, transform_.minDepth, transform_.maxDepth, workerStats[size_t(w)]);
+    }
+    pool_->parallelFor(uint32_t(bins_.size()), [&](uint32_t tile, int worker) {
+      const int tx = int(tile) % tilesX, ty = int(tile) / tilesX;
+      const setup::PixelRect clip{tx * kTileSize, ty * kTileSize, (tx + 1) * kTileSize, (ty + 1) * kTileSize};
+      raster::InterpolationInfo info = interp_;
+      for (const uint32_t i : bins_[tile]) {
+        const BinnedTriangle& b = batch_[i];
+        info.flat = b.flat.data();
+        info.primitiveId = b.primitiveId;
+        raster::rasterizeTriangle(b.setup, info, clip, backends[size_t(worker)]);
+      }
+    });
+    for (const PipelineStats& s : workerStats) stats_ += s;
+    batch_.clear();
   }
 
   void drawLine(const float* const v[2]) {
@@ -278,6 +348,7 @@ class DrawContext {
     if (!raster::rasterizePoint(ctx, v, interp_, backend_)) ++stats_.primitivesCulledArea;
   }
 
+  const Framebuffer& fb_;
   const PipelineState& state_;
   const VertexInputs& inputs_;
   const ShaderSet& shaders_;
@@ -301,15 +372,45 @@ class DrawContext {
   std::vector<float> shaded_;
   std::vector<bool> slotReady_;
   std::unordered_map<uint32_t, size_t> slots_;
+
+  pipeline::ThreadPool* pool_ = nullptr;  // set when triangles go to the threaded back end
+  std::vector<BinnedTriangle> batch_;
+  std::vector<std::vector<uint32_t>> bins_;  // per tile: indices into batch_, in submission order
 };
 
 }  // namespace
+
+int defaultThreadCount() {
+  if (const char* env = std::getenv("TESSERA_THREADS"); env && *env) {
+    char* end = nullptr;
+    const long n = std::strtol(env, &end, 10);
+    if (*end != '\0' || n < 1 || n > 256) {
+      throw Error(ErrorCode::InvalidArgument,
+                  std::string("TESSERA_THREADS='") + env + "' is not a thread count in 1..256");
+    }
+    return int(n);
+  }
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+Renderer::Renderer(int threads) { setThreadCount(threads); }
+
+void Renderer::setThreadCount(int threads) {
+  const int n = threads > 0 ? threads : defaultThreadCount();
+  if (n > 256) throw Error(ErrorCode::InvalidArgument, "Renderer: " + std::to_string(n) + " threads, at most 256");
+  pool_.reset();
+  if (n > 1) pool_ = std::make_unique<pipeline::ThreadPool>(n);
+}
+
+Renderer::~Renderer() = default;
+
+int Renderer::threadCount() const { return pool_ ? pool_->threadCount() : 1; }
 
 void Renderer::draw(const Framebuffer& target, const PipelineState& state, const VertexInputs& inputs,
                     const ShaderSet& shaders, const DrawArgs& args) {
   const pipeline::DrawExtent extent = pipeline::validateDraw(target, state, inputs, shaders, args);
   if (args.count == 0 || args.instanceCount == 0) return;
-  DrawContext(target, state, inputs, shaders, args, extent, stats_).run();
+  DrawContext(target, state, inputs, shaders, args, extent, stats_, pool_.get()).run();
 }
 
 }  // namespace tessera

@@ -19,7 +19,10 @@ struct InterpolationInfo {
   uint32_t primitiveId = 0;
 };
 
-void rasterizeTriangle(const setup::TriangleSetup& t, const InterpolationInfo& info, output::FragmentBackend& backend);
+// Rasterizes the part of `t` inside `clip` (whose corners are at even pixel
+// coordinates, so that no 2x2 quad straddles it: tiles of the threaded path).
+void rasterizeTriangle(const setup::TriangleSetup& t, const InterpolationInfo& info, const setup::PixelRect& clip,
+                       output::FragmentBackend& backend);
 
 struct LineContext {
   setup::ViewportTransform viewport;

@@ -1,14 +1,18 @@
 // The reference triangle rasterizer: every 2x2 quad of the bounding box, edge
 // functions evaluated exactly at each pixel centre. The fast path walks
 // blocks incrementally but computes the same integers, so the same pixels.
+#include <algorithm>
+
 #include "raster/rasterizer.hpp"
 #include "setup/interpolation.hpp"
 
 namespace tessera::raster {
 
-void rasterizeTriangle(const setup::TriangleSetup& t, const InterpolationInfo& info, output::FragmentBackend& backend) {
+void rasterizeTriangle(const setup::TriangleSetup& t, const InterpolationInfo& info, const setup::PixelRect& clip,
+                       output::FragmentBackend& backend) {
   constexpr int64_t kHalf = kSubpixelOne / 2;
-  const setup::PixelRect& r = t.bounds;
+  const setup::PixelRect r{std::max(t.bounds.x0, clip.x0), std::max(t.bounds.y0, clip.y0),
+                           std::min(t.bounds.x1, clip.x1), std::min(t.bounds.y1, clip.y1)};
   FragmentInput<FragmentLanes> in;
   in.frontFacing = t.frontFacing;
   in.primitiveId = info.primitiveId;

@@ -24,4 +24,11 @@ constexpr int32_t kSubpixelOne = 1 << kSubpixelBits;
 // within int64 (2 * 2^24 * 2^24 = 2^49).
 constexpr float kGuardBandPixels = 16384.0f;
 
+// Screen tiles of the threaded back end: each worker renders whole tiles, so
+// no two threads touch the same pixel. Even, so 2x2 quads never straddle tiles.
+constexpr int kTileSize = 64;
+// Triangles set up before the threaded back end renders them (bounds the
+// memory of a draw's binned triangles to a few MiB).
+constexpr int kTriangleBatch = 4096;
+
 }  // namespace tessera

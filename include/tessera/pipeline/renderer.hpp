@@ -5,10 +5,16 @@
 //   triangle setup (fixed point, culling) -> rasterization in 2x2 quads ->
 //   early or late depth/stencil -> fragment shader -> blending -> targets.
 //
-// This is the reference path: one thread, one primitive at a time, in order.
+// Vertex processing, clipping and setup run on the calling thread, one
+// primitive at a time in submission order. Rasterization and per-fragment
+// work run either on that thread too (one thread: the reference path), or,
+// for triangles with more threads, on screen tiles in parallel: each tile
+// takes the draw's triangles in submission order and no two threads touch a
+// pixel, so the image is the same bits at every thread count.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 
 #include <tessera/pipeline/resources.hpp>
 #include <tessera/pipeline/shader.hpp>
@@ -26,8 +32,23 @@ struct DrawArgs {
   uint32_t firstInstance = 0;
 };
 
+namespace pipeline {
+class ThreadPool;
+}
+
 class Renderer {
  public:
+  // `threads` <= 0: the environment variable TESSERA_THREADS when set, else
+  // the machine's hardware threads. 1 renders on the calling thread only.
+  explicit Renderer(int threads = 0);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  int threadCount() const;
+  // Changes the thread count (same rule as the constructor); not during a draw.
+  void setThreadCount(int threads);
+
   // Draws `args` with `state` and `shaders` into `target`. Validates every
   // input first (buffer ranges, attribute layouts, target sizes, enum values,
   // viewport) and throws tessera::Error naming the problem before touching a
@@ -40,6 +61,10 @@ class Renderer {
 
  private:
   PipelineStats stats_;
+  std::unique_ptr<pipeline::ThreadPool> pool_;
 };
+
+// The thread count a Renderer(0) uses: TESSERA_THREADS, else the hardware's.
+int defaultThreadCount();
 
 }  // namespace tessera

@@ -19,11 +19,11 @@
 namespace tessera::cli {
 namespace {
 
-constexpr const char* kRendererName = "tessera reference";
+constexpr const char* kRendererName = "tessera";
 
 struct BenchOptions {
   std::vector<std::string> workloads;
-  int threads = 1;
+  int threads = 0;  // 0: TESSERA_THREADS, else the machine's hardware threads
   int frames = 20;
   int warmup = 3;
   std::string outDir;
@@ -61,12 +61,11 @@ bool parseSize(const std::string& text, int& width, int& height) {
 
 // Why a workload of WORKLOADS.md is not available here, or "" when the name is not one of them.
 const char* missingReason(const std::string& id) {
-  if (id == "W3") return "needs texturing, not implemented yet";
   if (id == "W5") return "needs texturing, a shadow map and 4x MSAA, not implemented yet";
   return "";
 }
 
-int runBench(const BenchOptions& options) {
+int runBench(BenchOptions options) {
   bench::WorkloadOptions sizes;
   if (!options.size.empty() && !parseSize(options.size, sizes.width, sizes.height)) {
     std::fprintf(stderr, "tessera bench: --size takes WxH with sides 1..%d, not '%s'\n", kMaxTargetSize,
@@ -82,16 +81,11 @@ int runBench(const BenchOptions& options) {
     if (!reason.empty()) {
       std::fprintf(stderr, "tessera bench: %s %s\n", id.c_str(), reason.c_str());
     } else {
-      std::fprintf(stderr, "tessera bench: unknown workload '%s' (known: W1 W2 W4)\n", id.c_str());
+      std::fprintf(stderr, "tessera bench: unknown workload '%s' (known: W1 W2 W3 W4)\n", id.c_str());
     }
     return 2;
   }
-  if (options.threads > 1) {
-    std::fprintf(stderr,
-                 "tessera bench: note: --threads %d is recorded, but the reference path renders on one "
-                 "thread (the multithreaded fast path is not there yet)\n",
-                 options.threads);
-  }
+  if (options.threads <= 0) options.threads = defaultThreadCount();
   if (!options.outDir.empty()) std::filesystem::create_directories(options.outDir);
 
   // The header goes where glpeer's renderer lines go: stdout for the table, stderr with --json, so that
@@ -103,6 +97,7 @@ int runBench(const BenchOptions& options) {
 
   for (const std::string& id : ids) {
     std::unique_ptr<bench::Workload> workload = bench::makeWorkload(id, sizes);  // setup: not timed
+    workload->setThreads(options.threads);
     for (int i = 0; i < options.warmup; ++i) workload->renderFrame();
     FrameTimes times;
     for (int i = 0; i < options.frames; ++i) {
@@ -148,10 +143,10 @@ int runBench(const BenchOptions& options) {
 void addBenchCommand(CLI::App& app, int& exitCode) {
   auto options = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "bench", "Time the benchmark workloads of WORKLOADS.md (W1 W2 W4), in glpeer's output layout");
-  cmd->add_option("workloads", options->workloads, "Workloads to run (default: W1 W2 W4)");
+      "bench", "Time the benchmark workloads of WORKLOADS.md (W1 W2 W3 W4), in glpeer's output layout");
+  cmd->add_option("workloads", options->workloads, "Workloads to run (default: W1 W2 W3 W4)");
   cmd->add_option("--threads", options->threads,
-                  "Worker threads to record (the reference path renders on one thread)")
+                  "Rendering threads (default: TESSERA_THREADS, else the machine's hardware threads)")
       ->check(CLI::Range(0, 256));
   cmd->add_option("--frames", options->frames, "Timed frames per workload")->check(CLI::Range(1, 100000));
   cmd->add_option("--warmup", options->warmup, "Untimed warm-up frames per workload")

@@ -1,0 +1,595 @@
+// Texture sampling from any shader stage, lane-generic: every function is a template over the
+// coordinate type, whose lane type F is float or simd::Float<N> (N = 1, 4, 8, 16). Each lane is
+// computed with the same IEEE single-precision operations whatever the width (address arithmetic is
+// integer, texel loads are per lane), so a lane of Float<16> gives the same bits as a plain float.
+//
+// Coordinates by texture type: 1D takes F s; 2D takes Vec2<F> (s, t); 3D takes Vec3<F> (s, t, r);
+// 2D arrays take Vec3<F> (s, t, layer), layer = clamp(floor(layer + 0.5), 0, layers - 1); cube maps
+// take a direction Vec3<F> (rx, ry, rz). A coordinate type that does not fit the texture throws
+// tessera::Error(InvalidArgument), as does an invalid sampler (Sampler::validate()).
+//
+//   sample(tex, smp, coords, in)             implicit LOD from the fragment quad's derivatives
+//                                            (FragmentInput::dFdx / dFdy, coarse: one LOD per quad)
+//   sample / sampleGrad(tex, smp, coords, dPdx, dPdy)   explicit gradients of the coordinates
+//   sampleLevel(tex, smp, coords, lod)       explicit LOD (the sampler's lodBias is still added)
+//   sampleCompare[Grad|Level](tex, smp, coords, ref, ...)  depth comparison, see below
+//   texelFetch(tex, icoords, level)          one texel, no filtering; out of range -> (0, 0, 0, 0)
+//   textureSize(tex, level)                  (width, height, depth or layers) of a level
+//
+// Level of detail, OpenGL 4.6 section 8.14.1: with (u, v, w) = (s, t, r) * the level-0 size,
+//   rho = max(sqrt(du/dx^2 + dv/dx^2 + dw/dx^2), sqrt(du/dy^2 + dv/dy^2 + dw/dy^2))  (max of lengths;
+//   1D: max(|du/dx|, |du/dy|); w only for 3D), lambda = log2(rho) + clamp(lodBias, -16, 16), clamped
+//   to [minLod, maxLod]; log2 is tessera::log2 (deterministic). Magnification when lambda <= c, with
+//   c = 0.5 when magFilter is Linear and minFilter is Nearest with mipmaps (section 8.16), else 0; then
+//   level 0 with magFilter. Minification with minFilter, at the level(s) of section 8.14.3: mipFilter
+//   None: level 0; Nearest: ceil(lambda + 0.5) - 1 clamped to [0, q]; Linear: floor(lambda) and the
+//   next level, blended by fract(lambda), or level q alone once lambda >= q (q = levels - 1).
+//   Anisotropic filtering (maxAnisotropy >= 2; EXT_texture_filter_anisotropic's reference): Px, Py
+//   the two lengths above, N = min(ceil(Pmax / Pmin), floor(maxAnisotropy)) (1 when Pmax is 0 or
+//   NaN), lambda from Pmax / N instead of rho, and the result the mean of N probes at
+//   coords + d(coords)/d(major axis) * (i / (N + 1) - 1/2), i = 1..N, each a full (trilinear) lookup;
+//   the major axis is x when Px > Py, else y.
+// Filtering, section 8.14.2: Nearest takes texel floor(u); Linear takes i0 = floor(u - 0.5), i1 = i0 + 1
+//   with weight alpha = frac(u - 0.5) in float, blended as lerp(a, b, alpha) = a + (b - a) * alpha,
+//   first along s, then t, then r (so a constant texture gives exactly its value). llvmpipe (the
+//   project's reference, shared/peer) instead quantises the weights to 8-bit fixed point for RGBA8
+//   textures, which moves results by up to about 1/255 of a texel difference.
+// Addressing (table 8.20), on integer texel coordinates per axis: Repeat, MirroredRepeat, ClampToEdge,
+//   ClampToBorder (texels outside read borderColor), MirrorClampToEdge. Float coordinates are clamped
+//   to +-2^30 texels before conversion (NaN to -2^30), so no input is undefined behaviour.
+// Cube maps, section 8.13 table 8.19: the major axis is the largest |r| component (ties prefer z, then
+//   y, over x; a -0 component counts as positive), (s, t) = ((sc / |ma| + 1) / 2, (tc / |ma| + 1) / 2)
+//   on face +X (-rz, -ry), -X (rz, -ry), +Y (rx, rz), -Y (rx, -rz), +Z (rx, -ry), -Z (-rx, -ry).
+//   Derivatives of (s, t) come from those of the direction with the quotient rule on the fragment's own
+//   face. Seams: each face is filtered alone with ClampToEdge in s and t whatever the sampler says
+//   (OpenGL without TEXTURE_CUBE_MAP_SEAMLESS); seamless filtering across faces is not implemented.
+// Depth comparison (section 8.23.1): the texture must have a depth format and the sampler
+//   compareEnable; each tap becomes 1 if `ref compareOp texel` else 0 (ref clamped to [0, 1] for D16
+//   and D24), then those are filtered: Linear = 2x2 percentage-closer filtering. Sampling a depth texture
+//   without comparison returns (d, 0, 0, 1).
+#pragma once
+
+#include <concepts>
+#include <cstdint>
+#include <type_traits>
+
+#include <tessera/core/error.hpp>
+#include <tessera/math/functions.hpp>
+#include <tessera/math/vec.hpp>
+#include <tessera/pipeline/shader.hpp>
+#include <tessera/simd/lanes.hpp>
+#include <tessera/texture/format.hpp>
+#include <tessera/texture/sampler.hpp>
+#include <tessera/texture/texture.hpp>
+
+namespace tessera {
+
+namespace detail::tex {
+
+template <class F> using IntT = simd::IntOf<F>;
+template <class F> using MaskT = simd::MaskOf<F>;
+template <class F> inline constexpr int kLanes = simd::LaneTraits<F>::kLanes;
+
+// ---- lanes -------------------------------------------------------------------------------------------
+inline float get(float x, int) { return x; }
+template <int N> float get(const simd::Float<N>& x, int i) { return x.v[i]; }
+inline int32_t get(int32_t x, int) { return x; }
+template <int N> int32_t get(const simd::Int<N>& x, int i) { return x.v[i]; }
+inline void put(float& x, int, float v) { x = v; }
+template <int N> void put(simd::Float<N>& x, int i, float v) { x.v[i] = v; }
+inline void put(int32_t& x, int, int32_t v) { x = v; }
+template <int N> void put(simd::Int<N>& x, int i, int32_t v) { x.v[i] = v; }
+
+inline bool mAnd(bool a, bool b) { return a && b; }
+inline bool mNot(bool a) { return !a; }
+template <int N> simd::Mask<N> mAnd(simd::Mask<N> a, simd::Mask<N> b) { return a & b; }
+template <int N> simd::Mask<N> mNot(simd::Mask<N> a) { return !a; }
+
+inline int32_t truncate(float x) { return int32_t(x); }
+template <int N> simd::Int<N> truncate(simd::Float<N> x) { return simd::toInt(x); }
+inline float toFloat(int32_t x) { return float(x); }
+template <int N> simd::Float<N> toFloat(simd::Int<N> x) { return simd::toFloat(x); }
+
+// float -> int32 after clamping to [-2^30, 2^30] (NaN -> -2^30): defined for every input.
+template <class F> IntT<F> toIntClamped(F x) {
+  return truncate(simd::clamp(x, F(-1073741824.0f), F(1073741824.0f)));
+}
+
+template <class F> F lerp(F a, F b, F t) { return a + (b - a) * t; }
+template <class F> Vec4<F> lerp(const Vec4<F>& a, const Vec4<F>& b, F t) {
+  return {lerp(a.x, b.x, t), lerp(a.y, b.y, t), lerp(a.z, b.z, t), lerp(a.w, b.w, t)};
+}
+template <class F> Vec4<F> select4(MaskT<F> m, const Vec4<F>& a, const Vec4<F>& b) {
+  return {simd::select(m, a.x, b.x), simd::select(m, a.y, b.y), simd::select(m, a.z, b.z),
+          simd::select(m, a.w, b.w)};
+}
+template <class F> Vec3<F> select3(MaskT<F> m, const Vec3<F>& a, const Vec3<F>& b) {
+  return {simd::select(m, a.x, b.x), simd::select(m, a.y, b.y), simd::select(m, a.z, b.z)};
+}
+
+// ---- coordinate types ----------------------------------------------------------------------------------
+template <class C> struct CoordTraits;
+template <LaneFloat F> struct CoordTraits<F> {
+  using Lane = F;
+  static constexpr int kDims = 1;
+  static Vec3<F> pad(const F& c) { return {c, F(0.0f), F(0.0f)}; }
+};
+template <LaneFloat F> struct CoordTraits<Vec2<F>> {
+  using Lane = F;
+  static constexpr int kDims = 2;
+  static Vec3<F> pad(const Vec2<F>& c) { return {c.x, c.y, F(0.0f)}; }
+};
+template <LaneFloat F> struct CoordTraits<Vec3<F>> {
+  using Lane = F;
+  static constexpr int kDims = 3;
+  static Vec3<F> pad(const Vec3<F>& c) { return c; }
+};
+template <class C>
+concept Coord = requires { typename CoordTraits<C>::Lane; };
+template <class C> using LaneOf = typename CoordTraits<C>::Lane;
+
+template <class F> Vec3<F> dFdx3(const FragmentInput<F>& in, const Vec3<F>& c, int dims) {
+  return {in.dFdx(c.x), dims >= 2 ? in.dFdx(c.y) : F(0.0f), dims >= 3 ? in.dFdx(c.z) : F(0.0f)};
+}
+template <class F> Vec3<F> dFdy3(const FragmentInput<F>& in, const Vec3<F>& c, int dims) {
+  return {in.dFdy(c.x), dims >= 2 ? in.dFdy(c.y) : F(0.0f), dims >= 3 ? in.dFdy(c.z) : F(0.0f)};
+}
+
+template <class I> struct FloatOfInt;
+template <> struct FloatOfInt<int32_t> {
+  using type = float;
+};
+template <int N> struct FloatOfInt<simd::Int<N>> {
+  using type = simd::Float<N>;
+};
+
+// ---- addressing (OpenGL 4.6 table 8.20), per lane in integers; -1 means the border texel ------------------
+inline int wrap(int c, int size, AddressMode mode) {
+  switch (mode) {
+    case AddressMode::Repeat:
+      if ((size & (size - 1)) == 0) return c & (size - 1);
+      c %= size;
+      return c < 0 ? c + size : c;
+    case AddressMode::MirroredRepeat: {
+      const int period = 2 * size;
+      int t = c % period;
+      if (t < 0) t += period;
+      return t < size ? t : period - 1 - t;
+    }
+    case AddressMode::ClampToEdge: return c < 0 ? 0 : (c >= size ? size - 1 : c);
+    case AddressMode::ClampToBorder: return (c < 0 || c >= size) ? -1 : c;
+    case AddressMode::MirrorClampToEdge: {
+      const int m = c >= 0 ? c : -1 - c;
+      return m >= size ? size - 1 : m;
+    }
+  }
+  return 0;
+}
+
+// The taps of one filtered lookup: per lane the level, the layer, the first texel per axis and how many
+// consecutive texels per axis (1 or 2). Tap k = (kz * ny + ky) * nx + kx.
+template <class F> struct Taps {
+  IntT<F> level, layer, x0, y0, z0;
+  int nx = 1, ny = 1, nz = 1;
+};
+
+template <TextureFormat Fmt, class F>
+void gatherAs(const Texture& tex, const Sampler& smp, const Taps<F>& t, Vec4<F>* out) {
+  const uint8_t* data = tex.data();
+  const size_t bpp = size_t(tex.formatInfo().bytesPerTexel);
+  for (int i = 0; i < kLanes<F>; ++i) {
+    const TextureLevel& l = tex.levelUnchecked(get(t.level, i));
+    const uint8_t* base = data + l.offset + l.layerBytes * size_t(get(t.layer, i));
+    int xs[2], ys[2], zs[2];
+    for (int k = 0; k < t.nx; ++k) xs[k] = wrap(get(t.x0, i) + k, l.width, smp.addressU);
+    for (int k = 0; k < t.ny; ++k) ys[k] = wrap(get(t.y0, i) + k, l.height, smp.addressV);
+    for (int k = 0; k < t.nz; ++k) zs[k] = wrap(get(t.z0, i) + k, l.depth, smp.addressW);
+    int tap = 0;
+    for (int kz = 0; kz < t.nz; ++kz) {
+      for (int ky = 0; ky < t.ny; ++ky) {
+        for (int kx = 0; kx < t.nx; ++kx, ++tap) {
+          const Vec4f v = (xs[kx] < 0 || ys[ky] < 0 || zs[kz] < 0)
+                              ? smp.borderColor
+                              : texel::decode(Fmt, base + size_t(zs[kz]) * l.sliceBytes +
+                                                       size_t(ys[ky]) * l.rowBytes + size_t(xs[kx]) * bpp);
+          put(out[tap].x, i, v.x);
+          put(out[tap].y, i, v.y);
+          put(out[tap].z, i, v.z);
+          put(out[tap].w, i, v.w);
+        }
+      }
+    }
+  }
+}
+
+// One switch per lookup picks a loop with the format's decoding inlined.
+template <class F> void gather(const Texture& tex, const Sampler& smp, const Taps<F>& t, Vec4<F>* out) {
+  switch (tex.format()) {
+#define TESSERA_GATHER_CASE(FMT) \
+  case TextureFormat::FMT: return gatherAs<TextureFormat::FMT, F>(tex, smp, t, out);
+    TESSERA_GATHER_CASE(R8_UNorm)
+    TESSERA_GATHER_CASE(RG8_UNorm)
+    TESSERA_GATHER_CASE(RGBA8_UNorm)
+    TESSERA_GATHER_CASE(SRGB8_A8)
+    TESSERA_GATHER_CASE(R16_Float)
+    TESSERA_GATHER_CASE(RGBA16_Float)
+    TESSERA_GATHER_CASE(R32_Float)
+    TESSERA_GATHER_CASE(RGBA32_Float)
+    TESSERA_GATHER_CASE(D16_UNorm)
+    TESSERA_GATHER_CASE(D24_UNorm)
+    TESSERA_GATHER_CASE(D32_Float)
+#undef TESSERA_GATHER_CASE
+  }
+}
+
+// `ref op texel` as 1 or 0 (section 8.23.1).
+template <class F> F compareTap(CompareOp op, F ref, F d) {
+  const F one(1.0f), zero(0.0f);
+  switch (op) {
+    case CompareOp::Never: return zero;
+    case CompareOp::Less: return simd::select(ref < d, one, zero);
+    case CompareOp::Equal: return simd::select(ref == d, one, zero);
+    case CompareOp::LessOrEqual: return simd::select(ref <= d, one, zero);
+    case CompareOp::Greater: return simd::select(ref > d, one, zero);
+    case CompareOp::NotEqual: return simd::select(ref != d, one, zero);
+    case CompareOp::GreaterOrEqual: return simd::select(ref >= d, one, zero);
+    case CompareOp::Always: return one;
+  }
+  return zero;
+}
+
+// One filtered lookup in mip level `level` (per lane) at normalised coordinates p (the first `dims` of
+// them), in layer `layer`. With `ref`, each tap's red channel becomes its comparison result first.
+template <class F>
+Vec4<F> filterLevel(const Texture& tex, const Sampler& smp, int dims, Filter filter, const Vec3<F>& p,
+                    const IntT<F>& layer, const IntT<F>& level, const F* ref) {
+  F w, h, d;
+  for (int i = 0; i < kLanes<F>; ++i) {
+    const TextureLevel& l = tex.levelUnchecked(get(level, i));
+    put(w, i, float(l.width));
+    put(h, i, float(l.height));
+    put(d, i, float(l.depth));
+  }
+  Taps<F> taps;
+  taps.level = level;
+  taps.layer = layer;
+  taps.y0 = IntT<F>(0);
+  taps.z0 = IntT<F>(0);
+  const F u = p.x * w;
+  if (filter == Filter::Nearest) {
+    taps.x0 = toIntClamped(simd::floor(u));
+    if (dims >= 2) taps.y0 = toIntClamped(simd::floor(p.y * h));
+    if (dims >= 3) taps.z0 = toIntClamped(simd::floor(p.z * d));
+    Vec4<F> t;
+    gather(tex, smp, taps, &t);
+    if (ref != nullptr) t.x = compareTap(smp.compareOp, *ref, t.x);
+    return t;
+  }
+  // Linear: i0 = floor(u - 1/2), weight frac(u - 1/2), per axis.
+  F weight[3] = {F(0.0f), F(0.0f), F(0.0f)};
+  IntT<F>* first[3] = {&taps.x0, &taps.y0, &taps.z0};
+  const F scaled[3] = {u, p.y * h, p.z * d};
+  for (int a = 0; a < dims; ++a) {
+    const F s = scaled[a] - F(0.5f);
+    const F fl = simd::floor(s);
+    weight[a] = s - fl;
+    *first[a] = toIntClamped(fl);
+  }
+  taps.nx = 2;
+  taps.ny = dims >= 2 ? 2 : 1;
+  taps.nz = dims >= 3 ? 2 : 1;
+  Vec4<F> t[8];
+  gather(tex, smp, taps, t);
+  const int count = taps.nx * taps.ny * taps.nz;
+  if (ref != nullptr) {
+    for (int k = 0; k < count; ++k) t[k].x = compareTap(smp.compareOp, *ref, t[k].x);
+  }
+  if (dims == 1) return lerp(t[0], t[1], weight[0]);
+  const Vec4<F> near = lerp(lerp(t[0], t[1], weight[0]), lerp(t[2], t[3], weight[0]), weight[1]);
+  if (dims == 2) return near;
+  const Vec4<F> far = lerp(lerp(t[4], t[5], weight[0]), lerp(t[6], t[7], weight[0]), weight[1]);
+  return lerp(near, far, weight[2]);
+}
+
+// Magnification / minification and mip level selection (sections 8.14.3, 8.15, 8.16) at a final
+// (biased, clamped) lambda per lane. Each path runs only when some lane needs it; a lane's result is
+// the same whichever paths its neighbours needed.
+template <class F>
+Vec4<F> sampleAtLambda(const Texture& tex, const Sampler& smp, int dims, const Vec3<F>& p,
+                       const IntT<F>& layer, const F& lambda, const F* ref) {
+  const int q = tex.levels() - 1;
+  const bool halfC = smp.magFilter == Filter::Linear && smp.minFilter == Filter::Nearest &&
+                     smp.mipFilter != MipFilter::None;
+  const MaskT<F> mag = lambda <= F(halfC ? 0.5f : 0.0f);
+  const IntT<F> base(0);
+  Vec4<F> magnified, minified;
+  if (simd::any(mag)) magnified = filterLevel(tex, smp, dims, smp.magFilter, p, layer, base, ref);
+  if (simd::all(mag)) return magnified;
+  if (smp.mipFilter == MipFilter::None || q == 0) {
+    minified = filterLevel(tex, smp, dims, smp.minFilter, p, layer, base, ref);
+  } else if (smp.mipFilter == MipFilter::Nearest) {
+    const F d = simd::clamp(simd::ceil(lambda + F(0.5f)) - F(1.0f), F(0.0f), F(float(q)));
+    minified = filterLevel(tex, smp, dims, smp.minFilter, p, layer, truncate(d), ref);
+  } else {
+    const MaskT<F> top = lambda >= F(float(q));
+    const F fl = simd::clamp(simd::floor(lambda), F(0.0f), F(float(q)));
+    const F frac = simd::select(top, F(0.0f), lambda - fl);
+    const IntT<F> d1 = truncate(simd::select(top, F(float(q)), fl));
+    minified = filterLevel(tex, smp, dims, smp.minFilter, p, layer, d1, ref);
+    const MaskT<F> blend = frac != F(0.0f);
+    if (simd::any(mAnd(blend, mNot(mag)))) {  // magnified lanes discard `minified`
+      const IntT<F> d2 = simd::min(d1 + IntT<F>(1), IntT<F>(q));
+      const Vec4<F> second = filterLevel(tex, smp, dims, smp.minFilter, p, layer, d2, ref);
+      minified = select4<F>(blend, lerp(minified, second, frac), minified);
+    }
+  }
+  return select4<F>(mag, magnified, minified);
+}
+
+template <class F> F finalLambda(const Sampler& smp, const F& lambdaBase) {
+  const float bias = simd::clamp(smp.lodBias, -kMaxLodBias, kMaxLodBias);
+  return simd::clamp(lambdaBase + F(bias), F(smp.minLod), F(smp.maxLod));
+}
+
+// Implicit or gradient LOD (section 8.14.1), with EXT_texture_filter_anisotropic's probes.
+template <class F>
+Vec4<F> sampleWithGradients(const Texture& tex, const Sampler& smp, int dims, const Vec3<F>& p,
+                            const IntT<F>& layer, const Vec3<F>& dx, const Vec3<F>& dy, const F* ref) {
+  const TextureLevel& l0 = tex.levelUnchecked(0);
+  const F sw(float(l0.width)), sh(float(l0.height)), sd(float(l0.depth));
+  const F ux = dx.x * sw, vx = dx.y * sh, wx = dx.z * sd;
+  const F uy = dy.x * sw, vy = dy.y * sh, wy = dy.z * sd;
+  F px, py;
+  if (dims == 1) {
+    px = simd::abs(ux);
+    py = simd::abs(uy);
+  } else if (dims == 2) {
+    px = simd::sqrt(ux * ux + vx * vx);
+    py = simd::sqrt(uy * uy + vy * vy);
+  } else {
+    px = simd::sqrt(ux * ux + vx * vx + wx * wx);
+    py = simd::sqrt(uy * uy + vy * vy + wy * wy);
+  }
+  const int maxProbes = int(smp.maxAnisotropy);  // floor; validated to [1, 16]
+  if (maxProbes < 2 || dims == 1) {
+    const F lambda = finalLambda(smp, log2(simd::max(px, py)));
+    return sampleAtLambda(tex, smp, dims, p, layer, lambda, ref);
+  }
+  const F pmax = simd::max(px, py), pmin = simd::min(px, py);
+  const F n = simd::select(pmax > F(0.0f), simd::min(simd::ceil(pmax / pmin), F(float(maxProbes))), F(1.0f));
+  const F lambda = finalLambda(smp, log2(pmax / n));
+  const Vec3<F> axis = select3<F>(px > py, dx, dy);
+  const F spacing = n + F(1.0f);
+  Vec4<F> sum;
+  for (int i = 1; i <= maxProbes; ++i) {
+    const F fi = F(float(i));
+    const MaskT<F> active = fi <= n;
+    if (i > 1 && !simd::any(active)) break;
+    const F offset = fi / spacing - F(0.5f);
+    const Vec3<F> probe{p.x + axis.x * offset, p.y + axis.y * offset, p.z + axis.z * offset};
+    const Vec4<F> s = sampleAtLambda(tex, smp, dims, probe, layer, lambda, ref);
+    sum = i == 1 ? s : select4<F>(active, sum + s, sum);
+  }
+  return {sum.x / n, sum.y / n, sum.z / n, sum.w / n};
+}
+
+// Cube-map face selection (section 8.13, table 8.19) for direction r.
+template <class F> struct CubeFace {
+  MaskT<F> zMajor, yMajor, negative;
+  IntT<F> face;
+  F ma;  // the major component, signed
+
+  explicit CubeFace(const Vec3<F>& r) {
+    const F ax = simd::abs(r.x), ay = simd::abs(r.y), az = simd::abs(r.z);
+    zMajor = mAnd(az >= ax, az >= ay);
+    yMajor = mAnd(mNot(zMajor), ay >= ax);
+    ma = simd::select(zMajor, r.z, simd::select(yMajor, r.y, r.x));
+    negative = ma < F(0.0f);
+    const IntT<F> axisBase = simd::select(zMajor, IntT<F>(4), simd::select(yMajor, IntT<F>(2), IntT<F>(0)));
+    face = axisBase + simd::select(negative, IntT<F>(1), IntT<F>(0));
+  }
+  // (sc, tc, ma) of any vector under this face's table row (linear, so it also maps derivatives).
+  F sc(const Vec3<F>& v) const {
+    return simd::select(zMajor, simd::select(negative, -v.x, v.x),
+                        simd::select(yMajor, v.x, simd::select(negative, v.z, -v.z)));
+  }
+  F tc(const Vec3<F>& v) const {
+    return simd::select(zMajor, -v.y, simd::select(yMajor, simd::select(negative, -v.z, v.z), -v.y));
+  }
+  F major(const Vec3<F>& v) const { return simd::select(zMajor, v.z, simd::select(yMajor, v.y, v.x)); }
+};
+
+// d/dx of (c / |ma| + 1) / 2 = (dc |ma| - c d|ma|) / (2 ma^2).
+template <class F> F cubeDerivative(F c, F dc, F absMa, F dAbsMa) {
+  return (dc * absMa - c * dAbsMa) / (F(2.0f) * absMa * absMa);
+}
+
+inline void checkCoordinates(const Texture& tex, int coordDims, const char* function) {
+  const TextureType type = tex.type();
+  const int needed = type == TextureType::Tex1D ? 1 : (type == TextureType::Tex2D ? 2 : 3);
+  if (coordDims != needed) {
+    throw Error(ErrorCode::InvalidArgument, std::string(function) + ": a " + toString(type) +
+                                                " texture takes " + std::to_string(needed) +
+                                                " coordinates, not " + std::to_string(coordDims));
+  }
+}
+
+// Everything the public functions share: coordinates per texture type, then LOD and filtering.
+// Exactly one of (dx, dy) and lod is given; ref only for comparisons.
+template <class F>
+Vec4<F> sampleImpl(const Texture& tex, const Sampler& sampler, int coordDims, const Vec3<F>& c,
+                   const Vec3<F>* dx, const Vec3<F>* dy, const F* lod, const F* ref, const char* function) {
+  sampler.validate();
+  checkCoordinates(tex, coordDims, function);
+  F clampedRef;
+  if (ref != nullptr) {
+    if (!isDepthFormat(tex.format())) {
+      throw Error(ErrorCode::InvalidArgument, std::string(function) + ": texture format " +
+                                                  toString(tex.format()) + " is not a depth format");
+    }
+    if (!sampler.compareEnable) {
+      throw Error(ErrorCode::InvalidArgument, std::string(function) + ": Sampler.compareEnable is false");
+    }
+    const bool fixedPoint = tex.format() != TextureFormat::D32_Float;
+    clampedRef = fixedPoint ? simd::clamp(*ref, F(0.0f), F(1.0f)) : *ref;
+    ref = &clampedRef;
+  }
+  const F zero(0.0f);
+  Vec3<F> p = c, gx = dx ? *dx : Vec3<F>(zero), gy = dy ? *dy : Vec3<F>(zero);
+  IntT<F> layer(0);
+  int dims = 3;
+  const Sampler* smp = &sampler;
+  Sampler faceSampler;
+  switch (tex.type()) {
+    case TextureType::Tex1D: dims = 1; break;
+    case TextureType::Tex2D: dims = 2; break;
+    case TextureType::Tex3D: dims = 3; break;
+    case TextureType::Tex2DArray: {
+      dims = 2;
+      const F l = simd::clamp(simd::floor(c.z + F(0.5f)), zero, F(float(tex.layers() - 1)));
+      layer = truncate(l);
+      p.z = gx.z = gy.z = zero;
+      break;
+    }
+    case TextureType::Cube: {
+      dims = 2;
+      const CubeFace<F> face(c);
+      layer = face.face;
+      const F sc = face.sc(c), tc = face.tc(c), absMa = simd::abs(face.ma);
+      p = {(sc / absMa + F(1.0f)) * F(0.5f), (tc / absMa + F(1.0f)) * F(0.5f), zero};
+      if (dx != nullptr) {
+        const F dAbsX = simd::select(face.negative, -face.major(*dx), face.major(*dx));
+        const F dAbsY = simd::select(face.negative, -face.major(*dy), face.major(*dy));
+        gx = {cubeDerivative(sc, face.sc(*dx), absMa, dAbsX), cubeDerivative(tc, face.tc(*dx), absMa, dAbsX), zero};
+        gy = {cubeDerivative(sc, face.sc(*dy), absMa, dAbsY), cubeDerivative(tc, face.tc(*dy), absMa, dAbsY), zero};
+      }
+      faceSampler = sampler;
+      faceSampler.addressU = faceSampler.addressV = AddressMode::ClampToEdge;
+      smp = &faceSampler;
+      break;
+    }
+  }
+  if (lod != nullptr) return sampleAtLambda(tex, *smp, dims, p, layer, finalLambda(*smp, *lod), ref);
+  return sampleWithGradients(tex, *smp, dims, p, layer, gx, gy, ref);
+}
+
+}  // namespace detail::tex
+
+// ---- filtered sampling -------------------------------------------------------------------------------------
+// Implicit LOD from the 2x2 quad (fragment shaders; F = Float<N>, N a multiple of 4).
+template <detail::tex::Coord C>
+Vec4<detail::tex::LaneOf<C>> sample(const Texture& tex, const Sampler& smp, const C& coords,
+                                    const FragmentInput<detail::tex::LaneOf<C>>& in) {
+  using T = detail::tex::CoordTraits<C>;
+  const auto c = T::pad(coords);
+  const auto dx = detail::tex::dFdx3(in, c, T::kDims), dy = detail::tex::dFdy3(in, c, T::kDims);
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, T::kDims, c, &dx, &dy, nullptr, nullptr, "sample");
+}
+
+// Explicit gradients of the coordinates along window x and y (GLSL textureGrad).
+template <detail::tex::Coord C>
+Vec4<detail::tex::LaneOf<C>> sampleGrad(const Texture& tex, const Sampler& smp, const C& coords, const C& dPdx,
+                                        const C& dPdy) {
+  using T = detail::tex::CoordTraits<C>;
+  const auto dx = T::pad(dPdx), dy = T::pad(dPdy);
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, T::kDims, T::pad(coords), &dx, &dy, nullptr, nullptr, "sampleGrad");
+}
+template <detail::tex::Coord C>
+Vec4<detail::tex::LaneOf<C>> sample(const Texture& tex, const Sampler& smp, const C& coords, const C& dPdx,
+                                    const C& dPdy) {
+  return sampleGrad(tex, smp, coords, dPdx, dPdy);
+}
+
+// Explicit LOD (GLSL textureLod): lambda = lod + lodBias, clamped to [minLod, maxLod].
+template <detail::tex::Coord C>
+Vec4<detail::tex::LaneOf<C>> sampleLevel(const Texture& tex, const Sampler& smp, const C& coords,
+                                         detail::tex::LaneOf<C> lod) {
+  using T = detail::tex::CoordTraits<C>;
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, T::kDims, T::pad(coords), nullptr, nullptr,
+                                                         &lod, nullptr, "sampleLevel");
+}
+
+// ---- depth comparison: the filtered 0 / 1 results ----------------------------------------------------------
+template <detail::tex::Coord C>
+detail::tex::LaneOf<C> sampleCompare(const Texture& tex, const Sampler& smp, const C& coords,
+                                     detail::tex::LaneOf<C> ref, const FragmentInput<detail::tex::LaneOf<C>>& in) {
+  using T = detail::tex::CoordTraits<C>;
+  const auto c = T::pad(coords);
+  const auto dx = detail::tex::dFdx3(in, c, T::kDims), dy = detail::tex::dFdy3(in, c, T::kDims);
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, T::kDims, c, &dx, &dy, nullptr, &ref, "sampleCompare").x;
+}
+template <detail::tex::Coord C>
+detail::tex::LaneOf<C> sampleCompareGrad(const Texture& tex, const Sampler& smp, const C& coords,
+                                         detail::tex::LaneOf<C> ref, const C& dPdx, const C& dPdy) {
+  using T = detail::tex::CoordTraits<C>;
+  const auto dx = T::pad(dPdx), dy = T::pad(dPdy);
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, T::kDims, T::pad(coords), &dx, &dy, nullptr, &ref, "sampleCompareGrad").x;
+}
+template <detail::tex::Coord C>
+detail::tex::LaneOf<C> sampleCompareLevel(const Texture& tex, const Sampler& smp, const C& coords,
+                                          detail::tex::LaneOf<C> ref, detail::tex::LaneOf<C> lod) {
+  using T = detail::tex::CoordTraits<C>;
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, T::kDims, T::pad(coords), nullptr, nullptr,
+                                                         &lod, &ref, "sampleCompareLevel")
+      .x;
+}
+
+// ---- unfiltered access -----------------------------------------------------------------------------------------
+// Texel (x, y, z) of `level` (z: 3D slice, array layer or cube face), decoded; (0, 0, 0, 0) in any lane
+// whose level or coordinates are out of range. I is int32_t or simd::Int<N>; the result's lanes are
+// float or simd::Float<N>.
+namespace detail::tex {
+template <class I>
+Vec4<typename FloatOfInt<I>::type> fetch(const Texture& tex, const Vec3<I>& p, const I& level) {
+  using F = typename FloatOfInt<I>::type;
+  Vec4<F> out;
+  for (int i = 0; i < kLanes<F>; ++i) {
+    const int l = get(level, i);
+    Vec4f v(0.0f);
+    if (l >= 0 && l < tex.levels()) {
+      const TextureLevel& lv = tex.levelUnchecked(l);
+      const int x = get(p.x, i), y = get(p.y, i), z = get(p.z, i);
+      const int zCount = tex.type() == TextureType::Tex3D ? lv.depth : tex.layers();
+      if (x >= 0 && x < lv.width && y >= 0 && y < lv.height && z >= 0 && z < zCount) {
+        v = texel::decode(tex.format(), tex.data() + lv.offset + size_t(z) * lv.sliceBytes +
+                                            size_t(y) * lv.rowBytes +
+                                            size_t(x) * size_t(tex.formatInfo().bytesPerTexel));
+      }
+    }
+    put(out.x, i, v.x);
+    put(out.y, i, v.y);
+    put(out.z, i, v.z);
+    put(out.w, i, v.w);
+  }
+  return out;
+}
+}  // namespace detail::tex
+
+template <class I>
+Vec4<typename detail::tex::FloatOfInt<I>::type> texelFetch(const Texture& tex, const Vec3<I>& p,
+                                                           std::type_identity_t<I> level) {
+  detail::tex::checkCoordinates(tex, 3, "texelFetch");
+  return detail::tex::fetch(tex, p, level);
+}
+template <class I>
+Vec4<typename detail::tex::FloatOfInt<I>::type> texelFetch(const Texture& tex, const Vec2<I>& p,
+                                                           std::type_identity_t<I> level) {
+  detail::tex::checkCoordinates(tex, 2, "texelFetch");
+  return detail::tex::fetch(tex, Vec3<I>(p.x, p.y, I(0)), I(level));
+}
+template <class I>
+  requires std::same_as<I, int32_t> || std::same_as<I, simd::Int<1>> || std::same_as<I, simd::Int<4>> ||
+           std::same_as<I, simd::Int<8>> || std::same_as<I, simd::Int<16>>
+Vec4<typename detail::tex::FloatOfInt<I>::type> texelFetch(const Texture& tex, I x, std::type_identity_t<I> level) {
+  detail::tex::checkCoordinates(tex, 1, "texelFetch");
+  return detail::tex::fetch(tex, Vec3<I>(x, I(0), I(0)), I(level));
+}
+
+// (width, height, z) of `level`: z is the depth of a 3D level, the layers of an array, 6 for a cube and
+// 1 otherwise. Throws OutOfRange for a level outside [0, levels()).
+inline Vec3<int> textureSize(const Texture& tex, int level = 0) {
+  const TextureLevel& l = tex.level(level);
+  return {l.width, l.height, tex.type() == TextureType::Tex3D ? l.depth : tex.layers()};
+}
+
+}  // namespace tessera
