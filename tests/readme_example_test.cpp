@@ -1,10 +1,10 @@
 // The README's API example, kept compiling and checked: if this test has to
 // change, the README changes with it.
-#include <tessera/tessera.hpp>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
+#include <tessera/tessera.hpp>
 
 namespace {
 

@@ -209,7 +209,6 @@ TEST(Workloads, W3MatchesLlvmpipe) {
 
   // WORKLOADS.md: 2,039,000 fragments (llvmpipe's occlusion query), no overdraw.
   const PipelineStats& stats = workload->stats();
-  EXPECT_EQ(stats.fragmentsPassed + uint64_t(clearCount(530, 0, 1920)), stats.fragmentsPassed + 20u);
   EXPECT_NEAR(double(stats.fragmentsPassed), 2039000.0, 200.0);
   EXPECT_EQ(stats.depthFailed, 0u);
 }

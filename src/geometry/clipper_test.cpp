@@ -1,8 +1,8 @@
 #include "geometry/clipper.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 namespace tessera::geometry {
 namespace {
@@ -48,7 +48,8 @@ TEST(Clipper, GuardBandLeavesViewportCrossingsUnclipped) {
 TEST(Clipper, NearPlaneCutInterpolatesEveryFloat) {
   const ClipPlanes cp = planesWithOneVarying();
   // One vertex behind the eye (w < 0): z + w goes from 1 (a) to -3 (b).
-  ClipVertex poly[kMaxClippedVertices] = {vertex(0, 0, 0, 1, 10), vertex(0, 0, -2, -1, 30), vertex(0.5f, 0, 0, 1, 20)};
+  ClipVertex poly[kMaxClippedVertices] = {vertex(0, 0, 0, 1, 10), vertex(0, 0, -2, -1, 30),
+                                          vertex(0.5f, 0, 0, 1, 20)};
   ClipVertex scratch[kMaxClippedVertices];
   const int n = clipPolygon(cp, 1u << 4, poly, 3, scratch);
   ASSERT_EQ(n, 4);
@@ -74,7 +75,8 @@ TEST(Clipper, SharedEdgeIsCutAtTheSamePointInBothDirections) {
 
 TEST(Clipper, TriangleOutsideOnePlaneIsRemovedAndLinesAreCut) {
   const ClipPlanes cp = planesWithOneVarying();
-  ClipVertex poly[kMaxClippedVertices] = {vertex(0, 0, 3, 1, 0), vertex(1, 0, 4, 1, 0), vertex(0, 1, 5, 1, 0)};
+  ClipVertex poly[kMaxClippedVertices] = {vertex(0, 0, 3, 1, 0), vertex(1, 0, 4, 1, 0),
+                                          vertex(0, 1, 5, 1, 0)};
   ClipVertex scratch[kMaxClippedVertices];
   EXPECT_EQ(clipPolygon(cp, 1u << 5, poly, 3, scratch), 0);
 

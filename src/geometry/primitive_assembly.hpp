@@ -9,16 +9,17 @@
 namespace tessera::geometry {
 
 struct AssembledPrimitive {
-  uint32_t v[3];      // positions in the run, in winding order
-  int vertexCount;    // 1, 2 or 3
-  int provoking;      // which of v[] is the provoking vertex
+  uint32_t v[3];    // positions in the run, in winding order
+  int vertexCount;  // 1, 2 or 3
+  int provoking;    // which of v[] is the provoking vertex
 };
 
 // Calls emit(const AssembledPrimitive&) for each primitive of a run of
 // `count` vertices, numbered 0..count-1. Incomplete trailing primitives are
 // dropped. Triangle strips keep their winding: triangle i is
 // (i, i + 1 + i % 2, i + 2 - i % 2) (the Vulkan order); fans are (i + 1, i + 2, 0).
-template <class Emit> void assemblePrimitives(Topology topology, uint32_t count, ProvokingVertex provoking, Emit&& emit) {
+template <class Emit>
+void assemblePrimitives(Topology topology, uint32_t count, ProvokingVertex provoking, Emit&& emit) {
   const bool first = provoking == ProvokingVertex::First;
   AssembledPrimitive p{};
   switch (topology) {

@@ -1,9 +1,9 @@
 #include "geometry/primitive_assembly.hpp"
 
-#include <gtest/gtest.h>
-
 #include <array>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 namespace tessera::geometry {
 namespace {

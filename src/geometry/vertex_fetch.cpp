@@ -46,8 +46,13 @@ Vec4f decodeAttribute(VertexFormat format, const std::byte* p) {
 VertexFetcher::VertexFetcher(const VertexInputs& inputs) {
   for (const VertexAttribute& a : inputs.attributes) {
     const VertexBinding& b = inputs.bindings[a.binding];
-    attributes_[attributeCount_++] = Attribute{a.format, a.location, a.offset, b.stride, b.rate,
-                                               b.divisor, inputs.buffers[a.binding]->bytes().data()};
+    attributes_[attributeCount_++] = Attribute{a.format,
+                                               a.location,
+                                               a.offset,
+                                               b.stride,
+                                               b.rate,
+                                               b.divisor,
+                                               inputs.buffers[a.binding]->bytes().data()};
   }
 }
 

@@ -21,7 +21,8 @@ class VertexFetcher {
   // instanceIndex counts from firstInstance (Vulkan's InstanceIndex). A
   // per-instance attribute reads element firstInstance + (instanceIndex -
   // firstInstance) / divisor, as Vulkan and OpenGL's base instance specify.
-  void fetch(uint32_t vertexIndex, uint32_t instanceIndex, uint32_t firstInstance, VertexInput<VertexLanes>& out) const;
+  void fetch(uint32_t vertexIndex, uint32_t instanceIndex, uint32_t firstInstance,
+             VertexInput<VertexLanes>& out) const;
 
  private:
   struct Attribute {

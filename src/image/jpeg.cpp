@@ -6,17 +6,16 @@
 // in the caller, between phases, under RAII. Between phases only plain reads of the decompress struct's
 // fields are made, which never raise errors. The State's destructor calls jpeg_destroy_decompress(),
 // which frees all of libjpeg's memory however the decode ended.
-#include <stdio.h>  // jpeglib.h needs FILE and size_t declared first
-
-#include <jerror.h>
-#include <jpeglib.h>
-
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
+
+#include <jerror.h>
+#include <jpeglib.h>
+#include <stdio.h>  // jpeglib.h needs FILE and size_t declared first
 
 #include <tessera/core/error.hpp>
 #include <tessera/image/jpeg.hpp>
@@ -109,7 +108,8 @@ bool readPixels(State& s, JSAMPROW* rows) {
   if (setjmp(s.sink.jump)) return false;
   jpeg_start_decompress(&s.cinfo);
   while (s.cinfo.output_scanline < s.cinfo.output_height) {
-    jpeg_read_scanlines(&s.cinfo, rows + s.cinfo.output_scanline, s.cinfo.output_height - s.cinfo.output_scanline);
+    jpeg_read_scanlines(&s.cinfo, rows + s.cinfo.output_scanline,
+                        s.cinfo.output_height - s.cinfo.output_scanline);
   }
   jpeg_finish_decompress(&s.cinfo);
   return true;

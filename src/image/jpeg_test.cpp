@@ -1,10 +1,7 @@
 // readJpeg / decodeJpeg / readImage. The JPEGs are written here by libjpeg's own compressor
 // (jpeg_mem_dest), so their contents are known: the decoder is checked against the source pixels within
 // the loss of the codec, and broken files are made by cutting or patching valid ones.
-#include <stdio.h>
 #include <unistd.h>
-
-#include <jpeglib.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -15,6 +12,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <jpeglib.h>
+#include <stdio.h>
 
 #include <tessera/core/error.hpp>
 #include <tessera/image/image.hpp>
@@ -30,7 +29,7 @@ struct EncodeOptions {
   int components = 3;  // 1 grey, 3 RGB, 4 CMYK
   int quality = 95;
   bool progressive = false;
-  bool subsample = true;  // 4:2:0 for RGB
+  bool subsample = true;    // 4:2:0 for RGB
   bool adobeMarker = true;  // CMYK: jpeg_set_defaults writes Adobe's APP14 marker; false drops it
 };
 
@@ -75,7 +74,8 @@ Bytes gradient(int width, int height, int components) {
     for (int x = 0; x < width; ++x) {
       const int r = x * 255 / std::max(1, width - 1), g = y * 255 / std::max(1, height - 1), b = (r + g) / 2;
       const int v[4] = {r, g, b, 128};
-      for (int c = 0; c < components; ++c) p.push_back(static_cast<uint8_t>(components == 1 ? (r + g) / 2 : v[c]));
+      for (int c = 0; c < components; ++c)
+        p.push_back(static_cast<uint8_t>(components == 1 ? (r + g) / 2 : v[c]));
     }
   }
   return p;
@@ -197,7 +197,8 @@ TEST(Jpeg, AbsurdSizesAreRefusedBeforeDecompressing) {
       FAIL();
     } catch (const Error& e) {
       EXPECT_EQ(e.code(), ErrorCode::LimitExceeded) << e.what();
-      EXPECT_NE(std::string(e.what()).find("pic.jpg: JPEG size 40000x40000 is above the limit"), std::string::npos)
+      EXPECT_NE(std::string(e.what()).find("pic.jpg: JPEG size 40000x40000 is above the limit"),
+                std::string::npos)
           << e.what();
     }
     b[at] = b[at + 1] = b[at + 2] = b[at + 3] = 0xFF;  // 65535: libjpeg's own limit (65500) refuses it first

@@ -12,10 +12,7 @@
 
 namespace tessera::output {
 
-
-template <class F> struct BlendSources {
-  Vec4<F> src, src1, dst, constant;
-};
+template <class F> struct BlendSources { Vec4<F> src, src1, dst, constant; };
 
 // The factor for the colour channels (alpha = false) or the alpha channel.
 template <class F> Vec4<F> blendFactor(BlendFactor f, const BlendSources<F>& s, bool alpha) {

@@ -91,7 +91,9 @@ void FragmentBackend::shadeQuad(int qx, int qy, uint32_t coverage, FragmentInput
     stats_.fragmentsDiscarded += uint64_t(std::popcount(killed));
     live &= ~killed;
     const FragmentLanes fragDepth =
-        shaders_.table->writesDepth ? simd::clamp(out.depth, FragmentLanes(minDepth_), FragmentLanes(maxDepth_)) : z;
+        shaders_.table->writesDepth
+            ? simd::clamp(out.depth, FragmentLanes(minDepth_), FragmentLanes(maxDepth_))
+            : z;
     for (uint32_t m = live; m; m &= m - 1) {
       const int i = std::countr_zero(m);
       if (!testDepthStencil(qx + kLaneX[i], qy + kLaneY[i], fragDepth[i], in.frontFacing)) live &= ~(1u << i);
@@ -120,7 +122,8 @@ void FragmentBackend::writeColors(int qx, int qy, uint32_t mask, const FragmentO
       for (int i = 0; i < 4; ++i) {
         // Helper and dead lanes read a pixel inside the target so that no lane
         // reads out of bounds; their results are not stored.
-        const int x = std::min(qx + kLaneX[i], target->width() - 1), y = std::min(qy + kLaneY[i], target->height() - 1);
+        const int x = std::min(qx + kLaneX[i], target->width() - 1),
+                  y = std::min(qy + kLaneY[i], target->height() - 1);
         const Vec4f d = target->read(x, y);
         s.dst.x.set(i, d.x);
         s.dst.y.set(i, d.y);

@@ -10,11 +10,10 @@ struct VertexFormatInfo {
 };
 // Indexed by VertexFormat.
 constexpr VertexFormatInfo kVertexFormats[] = {
-    {"Float1", 4, 1},     {"Float2", 8, 2},     {"Float3", 12, 3},    {"Float4", 16, 4},
-    {"UNorm8x4", 4, 4},   {"SNorm8x4", 4, 4},   {"UInt8x4", 4, 4},    {"UNorm16x2", 4, 2},
-    {"UNorm16x4", 8, 4},  {"SNorm16x2", 4, 2},  {"SNorm16x4", 8, 4},  {"Int32x1", 4, 1},
-    {"Int32x2", 8, 2},    {"Int32x3", 12, 3},   {"Int32x4", 16, 4},   {"UInt32x1", 4, 1},
-    {"UInt32x2", 8, 2},   {"UInt32x3", 12, 3},  {"UInt32x4", 16, 4},
+    {"Float1", 4, 1},    {"Float2", 8, 2},   {"Float3", 12, 3},   {"Float4", 16, 4},   {"UNorm8x4", 4, 4},
+    {"SNorm8x4", 4, 4},  {"UInt8x4", 4, 4},  {"UNorm16x2", 4, 2}, {"UNorm16x4", 8, 4}, {"SNorm16x2", 4, 2},
+    {"SNorm16x4", 8, 4}, {"Int32x1", 4, 1},  {"Int32x2", 8, 2},   {"Int32x3", 12, 3},  {"Int32x4", 16, 4},
+    {"UInt32x1", 4, 1},  {"UInt32x2", 8, 2}, {"UInt32x3", 12, 3}, {"UInt32x4", 16, 4},
 };
 constexpr int kVertexFormatCount = sizeof(kVertexFormats) / sizeof(kVertexFormats[0]);
 }  // namespace

@@ -2,8 +2,6 @@
 // shading (each vertex once, through a cache keyed by vertex number),
 // primitive assembly, clipping and rasterization, one primitive at a time in
 // submission order.
-#include <tessera/pipeline/renderer.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,6 +12,7 @@
 #include <vector>
 
 #include <tessera/core/error.hpp>
+#include <tessera/pipeline/renderer.hpp>
 
 #include "geometry/clipper.hpp"
 #include "geometry/primitive_assembly.hpp"
@@ -74,9 +73,9 @@ bool finitePosition(const float* v) {
 // Everything one draw needs, set up once.
 class DrawContext {
  public:
-  DrawContext(const Framebuffer& fb, const PipelineState& state, const VertexInputs& inputs, const ShaderSet& shaders,
-              const DrawArgs& args, const pipeline::DrawExtent& extent, PipelineStats& stats,
-              pipeline::ThreadPool* pool)
+  DrawContext(const Framebuffer& fb, const PipelineState& state, const VertexInputs& inputs,
+              const ShaderSet& shaders, const DrawArgs& args, const pipeline::DrawExtent& extent,
+              PipelineStats& stats, pipeline::ThreadPool* pool)
       : fb_(fb),
         state_(state),
         inputs_(inputs),
@@ -175,7 +174,8 @@ class DrawContext {
       vertex = args_.first + pos;
       slot = pos;
     } else {
-      vertex = uint32_t(int64_t(pipeline::readIndex(inputs_, uint64_t(args_.first) + pos)) + args_.baseVertex);
+      vertex =
+          uint32_t(int64_t(pipeline::readIndex(inputs_, uint64_t(args_.first) + pos)) + args_.baseVertex);
       if (direct_) {
         slot = vertex - extent_.minVertex;
       } else {
@@ -204,7 +204,8 @@ class DrawContext {
     out[1] = o.position.y[0];
     out[2] = o.position.z[0];
     out[3] = o.position.w[0];
-    for (int k = 0; k < layout_.varyingCount; ++k) out[layout_.varyingOffset() + k] = o.varyings[size_t(k)][0];
+    for (int k = 0; k < layout_.varyingCount; ++k)
+      out[layout_.varyingOffset() + k] = o.varyings[size_t(k)][0];
     for (int k = 0; k < layout_.clipDistanceCount; ++k) {
       out[layout_.clipDistanceOffset() + k] = o.clipDistances[size_t(k)][0];
     }
@@ -212,24 +213,29 @@ class DrawContext {
   }
 
   void runSegment(uint32_t begin, uint32_t count) {
-    geometry::assemblePrimitives(state_.topology, count, provoking_, [&](const geometry::AssembledPrimitive& p) {
-      size_t slot[3];
-      for (int i = 0; i < p.vertexCount; ++i) slot[i] = slotAt(begin + p.v[i]);
-      const float* v[3];
-      for (int i = 0; i < p.vertexCount; ++i) v[i] = shaded_.data() + slot[i] * size_t(layout_.floatCount);
-      ++stats_.primitivesAssembled;
-      interp_.primitiveId = primitiveId_++;
-      interp_.flat = v[p.provoking] + layout_.varyingOffset();
-      for (int i = 0; i < p.vertexCount; ++i) {
-        if (!finitePosition(v[i])) {
-          ++stats_.primitivesInvalid;
-          return;
-        }
-      }
-      if (p.vertexCount == 3) drawTriangle(v);
-      else if (p.vertexCount == 2) drawLine(v);
-      else drawPoint(v[0]);
-    });
+    geometry::assemblePrimitives(state_.topology, count, provoking_,
+                                 [&](const geometry::AssembledPrimitive& p) {
+                                   size_t slot[3];
+                                   for (int i = 0; i < p.vertexCount; ++i) slot[i] = slotAt(begin + p.v[i]);
+                                   const float* v[3];
+                                   for (int i = 0; i < p.vertexCount; ++i)
+                                     v[i] = shaded_.data() + slot[i] * size_t(layout_.floatCount);
+                                   ++stats_.primitivesAssembled;
+                                   interp_.primitiveId = primitiveId_++;
+                                   interp_.flat = v[p.provoking] + layout_.varyingOffset();
+                                   for (int i = 0; i < p.vertexCount; ++i) {
+                                     if (!finitePosition(v[i])) {
+                                       ++stats_.primitivesInvalid;
+                                       return;
+                                     }
+                                   }
+                                   if (p.vertexCount == 3)
+                                     drawTriangle(v);
+                                   else if (p.vertexCount == 2)
+                                     drawLine(v);
+                                   else
+                                     drawPoint(v[0]);
+                                 });
   }
 
   void drawTriangle(const float* const v[3]) {
@@ -288,7 +294,8 @@ class DrawContext {
     for (uint32_t i = 0; i < batch_.size(); ++i) {
       const setup::PixelRect& r = batch_[i].setup.bounds;
       for (int ty = r.y0 / kTileSize; ty <= (r.y1 - 1) / kTileSize; ++ty) {
-        for (int tx = r.x0 / kTileSize; tx <= (r.x1 - 1) / kTileSize; ++tx) bins_[size_t(ty * tilesX + tx)].push_back(i);
+        for (int tx = r.x0 / kTileSize; tx <= (r.x1 - 1) / kTileSize; ++tx)
+          bins_[size_t(ty * tilesX + tx)].push_back(i);
       }
     }
     const int workers = pool_->threadCount();
@@ -296,7 +303,8 @@ class DrawContext {
     std::vector<output::FragmentBackend> backends;
     backends.reserve(size_t(workers));
     for (int w = 0; w < workers; ++w) {
-      backends.emplace_back(fb_, state_, shaders_, transform_.minDepth, transform_.maxDepth, workerStats[size_t(w)]);
+      backends.emplace_back(fb_, state_, shaders_, transform_.minDepth, transform_.maxDepth,
+                            workerStats[size_t(w)]);
     }
     pool_->parallelFor(uint32_t(bins_.size()), [&](uint32_t tile, int worker) {
       const int tx = int(tile) % tilesX, ty = int(tile) / tilesX;
@@ -397,7 +405,8 @@ Renderer::Renderer(int threads) { setThreadCount(threads); }
 
 void Renderer::setThreadCount(int threads) {
   const int n = threads > 0 ? threads : defaultThreadCount();
-  if (n > 256) throw Error(ErrorCode::InvalidArgument, "Renderer: " + std::to_string(n) + " threads, at most 256");
+  if (n > 256)
+    throw Error(ErrorCode::InvalidArgument, "Renderer: " + std::to_string(n) + " threads, at most 256");
   pool_.reset();
   if (n > 1) pool_ = std::make_unique<pipeline::ThreadPool>(n);
 }

@@ -1,10 +1,9 @@
-#include <tessera/pipeline/resources.hpp>
-
 #include <bit>
 #include <cmath>
 #include <string>
 
 #include <tessera/core/error.hpp>
+#include <tessera/pipeline/resources.hpp>
 
 namespace tessera {
 
@@ -12,7 +11,8 @@ namespace {
 void checkTargetSize(const char* what, int width, int height) {
   if (width < 1 || height < 1) {
     throw Error(ErrorCode::InvalidArgument, std::string(what) + ": size " + std::to_string(width) + "x" +
-                                                std::to_string(height) + " is empty (width and height must be >= 1)");
+                                                std::to_string(height) +
+                                                " is empty (width and height must be >= 1)");
   }
   if (width > kMaxTargetSize || height > kMaxTargetSize) {
     throw Error(ErrorCode::LimitExceeded, std::string(what) + ": size " + std::to_string(width) + "x" +
@@ -30,10 +30,12 @@ uint8_t toUNorm8(float c) {
 }
 }  // namespace
 
-ColorTarget::ColorTarget(int width, int height, ColorFormat format) : width_(width), height_(height), format_(format) {
+ColorTarget::ColorTarget(int width, int height, ColorFormat format)
+    : width_(width), height_(height), format_(format) {
   checkTargetSize("ColorTarget", width, height);
   if (colorFormatSize(format) == 0) {
-    throw Error(ErrorCode::InvalidArgument, "ColorTarget: invalid format value " + std::to_string(int(format)));
+    throw Error(ErrorCode::InvalidArgument,
+                "ColorTarget: invalid format value " + std::to_string(int(format)));
   }
   data_.resize(size_t(width) * size_t(height) * colorFormatSize(format));
 }
@@ -105,7 +107,8 @@ DepthStencilTarget::DepthStencilTarget(int width, int height, DepthFormat format
     : width_(width), height_(height), format_(format) {
   checkTargetSize("DepthStencilTarget", width, height);
   if (depthBits(format) == 0) {
-    throw Error(ErrorCode::InvalidArgument, "DepthStencilTarget: invalid format value " + std::to_string(int(format)));
+    throw Error(ErrorCode::InvalidArgument,
+                "DepthStencilTarget: invalid format value " + std::to_string(int(format)));
   }
   depth_.resize(size_t(width) * size_t(height));
   if (hasStencil(format)) stencil_.resize(size_t(width) * size_t(height));
@@ -136,6 +139,8 @@ void DepthStencilTarget::clearDepth(float depth) {
   const uint32_t v = encodeDepth(depth);
   std::fill(depth_.begin(), depth_.end(), v);
 }
-void DepthStencilTarget::clearStencil(uint8_t stencil) { std::fill(stencil_.begin(), stencil_.end(), stencil); }
+void DepthStencilTarget::clearStencil(uint8_t stencil) {
+  std::fill(stencil_.begin(), stencil_.end(), stencil);
+}
 
 }  // namespace tessera

@@ -13,7 +13,8 @@ namespace {
 
 template <class E> void checkEnum(const char* field, E value, E last) {
   if (uint32_t(value) > uint32_t(last)) {
-    fail(ErrorCode::InvalidArgument, std::string(field) + ": invalid enum value " + std::to_string(uint32_t(value)));
+    fail(ErrorCode::InvalidArgument,
+         std::string(field) + ": invalid enum value " + std::to_string(uint32_t(value)));
   }
 }
 
@@ -31,14 +32,17 @@ void validateState(const PipelineState& s, int width, int height) {
   checkEnum("RasterState::frontFace", r.frontFace, FrontFace::Clockwise);
   if (r.provokingVertex) checkEnum("RasterState::provokingVertex", *r.provokingVertex, ProvokingVertex::Last);
   if (!(r.lineWidth > 0.0f && r.lineWidth <= 1024.0f)) {
-    fail(ErrorCode::InvalidArgument, "RasterState::lineWidth " + std::to_string(r.lineWidth) + " is not in (0, 1024]");
+    fail(ErrorCode::InvalidArgument,
+         "RasterState::lineWidth " + std::to_string(r.lineWidth) + " is not in (0, 1024]");
   }
   if (!(r.pointSize > 0.0f && r.pointSize <= 4096.0f)) {
-    fail(ErrorCode::InvalidArgument, "RasterState::pointSize " + std::to_string(r.pointSize) + " is not in (0, 4096]");
+    fail(ErrorCode::InvalidArgument,
+         "RasterState::pointSize " + std::to_string(r.pointSize) + " is not in (0, 4096]");
   }
   if (r.clipDistanceMask >> kMaxClipDistances) {
     fail(ErrorCode::InvalidArgument, "RasterState::clipDistanceMask " + std::to_string(r.clipDistanceMask) +
-                                         " enables more than " + std::to_string(kMaxClipDistances) + " clip distances");
+                                         " enables more than " + std::to_string(kMaxClipDistances) +
+                                         " clip distances");
   }
   if (s.viewport) {
     const Viewport& v = *s.viewport;
@@ -47,12 +51,14 @@ void validateState(const PipelineState& s, int width, int height) {
     checkFinite("Viewport::width", v.width);
     checkFinite("Viewport::height", v.height);
     if (!(v.width > 0.0f && v.height > 0.0f)) {
-      fail(ErrorCode::InvalidArgument, "Viewport: size " + std::to_string(v.width) + "x" + std::to_string(v.height) +
+      fail(ErrorCode::InvalidArgument, "Viewport: size " + std::to_string(v.width) + "x" +
+                                           std::to_string(v.height) +
                                            " is empty (width and height must be > 0)");
     }
     if (v.width > 2.0f * kMaxTargetSize || v.height > 2.0f * kMaxTargetSize) {
-      fail(ErrorCode::LimitExceeded, "Viewport: size " + std::to_string(v.width) + "x" + std::to_string(v.height) +
-                                         " exceeds the limit of " + std::to_string(2 * kMaxTargetSize));
+      fail(ErrorCode::LimitExceeded, "Viewport: size " + std::to_string(v.width) + "x" +
+                                         std::to_string(v.height) + " exceeds the limit of " +
+                                         std::to_string(2 * kMaxTargetSize));
     }
     if (std::fabs(v.x) > 2.0f * kMaxTargetSize || std::fabs(v.y) > 2.0f * kMaxTargetSize) {
       fail(ErrorCode::LimitExceeded, "Viewport: origin (" + std::to_string(v.x) + ", " + std::to_string(v.y) +
@@ -64,7 +70,8 @@ void validateState(const PipelineState& s, int width, int height) {
     }
   }
   if (s.scissor && (s.scissor->width < 0 || s.scissor->height < 0)) {
-    fail(ErrorCode::InvalidArgument, "Scissor: negative size " + sizeText(s.scissor->width, s.scissor->height));
+    fail(ErrorCode::InvalidArgument,
+         "Scissor: negative size " + sizeText(s.scissor->width, s.scissor->height));
   }
   (void)width;
   (void)height;
@@ -87,15 +94,16 @@ void validateState(const PipelineState& s, int width, int height) {
     checkEnum("BlendTargetState::colorOp", b.colorOp, BlendOp::Max);
     checkEnum("BlendTargetState::alphaOp", b.alphaOp, BlendOp::Max);
     if (b.writeMask > kWriteAll) {
-      fail(ErrorCode::InvalidArgument, "BlendTargetState::writeMask " + std::to_string(b.writeMask) + " has bits above 15");
+      fail(ErrorCode::InvalidArgument,
+           "BlendTargetState::writeMask " + std::to_string(b.writeMask) + " has bits above 15");
     }
   }
 }
 
 void validateFramebuffer(const Framebuffer& fb, int& width, int& height) {
   if (fb.colors.size() > size_t(kMaxColorTargets)) {
-    fail(ErrorCode::LimitExceeded, "Framebuffer: " + std::to_string(fb.colors.size()) + " colour targets, at most " +
-                                       std::to_string(kMaxColorTargets));
+    fail(ErrorCode::LimitExceeded, "Framebuffer: " + std::to_string(fb.colors.size()) +
+                                       " colour targets, at most " + std::to_string(kMaxColorTargets));
   }
   width = height = 0;
   std::string first;
@@ -110,7 +118,8 @@ void validateFramebuffer(const Framebuffer& fb, int& width, int& height) {
     }
   };
   for (size_t i = 0; i < fb.colors.size(); ++i) {
-    if (fb.colors[i]) check("colour target " + std::to_string(i), fb.colors[i]->width(), fb.colors[i]->height());
+    if (fb.colors[i])
+      check("colour target " + std::to_string(i), fb.colors[i]->width(), fb.colors[i]->height());
   }
   if (fb.depthStencil) check("the depth/stencil target", fb.depthStencil->width(), fb.depthStencil->height());
   if (width == 0) fail(ErrorCode::InvalidArgument, "Framebuffer: no colour or depth/stencil target is bound");
@@ -118,23 +127,24 @@ void validateFramebuffer(const Framebuffer& fb, int& width, int& height) {
 
 void validateLayout(const VertexInputs& in) {
   if (in.bindings.size() > size_t(kMaxVertexBindings)) {
-    fail(ErrorCode::LimitExceeded, "VertexInputs: " + std::to_string(in.bindings.size()) + " bindings, at most " +
-                                       std::to_string(kMaxVertexBindings));
+    fail(ErrorCode::LimitExceeded, "VertexInputs: " + std::to_string(in.bindings.size()) +
+                                       " bindings, at most " + std::to_string(kMaxVertexBindings));
   }
   if (in.buffers.size() != in.bindings.size()) {
     fail(ErrorCode::Mismatch, "VertexInputs: " + std::to_string(in.bindings.size()) + " bindings but " +
                                   std::to_string(in.buffers.size()) + " buffers");
   }
   for (size_t i = 0; i < in.bindings.size(); ++i) {
-    if (!in.buffers[i]) fail(ErrorCode::InvalidArgument, "VertexInputs: buffer " + std::to_string(i) + " is null");
+    if (!in.buffers[i])
+      fail(ErrorCode::InvalidArgument, "VertexInputs: buffer " + std::to_string(i) + " is null");
     checkEnum("VertexBinding::rate", in.bindings[i].rate, VertexRate::PerInstance);
     if (in.bindings[i].divisor == 0) {
       fail(ErrorCode::InvalidArgument, "VertexBinding " + std::to_string(i) + ": divisor 0 (must be >= 1)");
     }
   }
   if (in.attributes.size() > size_t(kMaxVertexAttributes)) {
-    fail(ErrorCode::LimitExceeded, "VertexInputs: " + std::to_string(in.attributes.size()) + " attributes, at most " +
-                                       std::to_string(kMaxVertexAttributes));
+    fail(ErrorCode::LimitExceeded, "VertexInputs: " + std::to_string(in.attributes.size()) +
+                                       " attributes, at most " + std::to_string(kMaxVertexAttributes));
   }
   uint32_t seen = 0;
   for (const VertexAttribute& a : in.attributes) {
@@ -149,12 +159,13 @@ void validateLayout(const VertexInputs& in) {
                                       std::to_string(in.bindings.size()) + " bindings)");
     }
     const uint32_t size = vertexFormatSize(a.format);
-    if (size == 0) fail(ErrorCode::InvalidArgument, name + ": invalid format value " + std::to_string(int(a.format)));
+    if (size == 0)
+      fail(ErrorCode::InvalidArgument, name + ": invalid format value " + std::to_string(int(a.format)));
     const uint32_t stride = in.bindings[a.binding].stride;
     if (stride != 0 && uint64_t(a.offset) + size > stride) {
-      fail(ErrorCode::OutOfRange, name + ": offset " + std::to_string(a.offset) + " + " + std::to_string(size) +
-                                      " bytes of " + toString(a.format) + " reads past the stride of " +
-                                      std::to_string(stride));
+      fail(ErrorCode::OutOfRange, name + ": offset " + std::to_string(a.offset) + " + " +
+                                      std::to_string(size) + " bytes of " + toString(a.format) +
+                                      " reads past the stride of " + std::to_string(stride));
     }
   }
 }
@@ -165,10 +176,10 @@ void checkElement(const VertexInputs& in, const VertexAttribute& a, uint64_t ele
   const uint64_t end = element * b.stride + a.offset + vertexFormatSize(a.format);
   const uint64_t size = in.buffers[a.binding]->size();
   if (end > size) {
-    fail(ErrorCode::OutOfRange, "VertexAttribute at location " + std::to_string(a.location) + ": " + what + " " +
-                                    std::to_string(element) + " reads bytes up to " + std::to_string(end) +
-                                    " of buffer " + std::to_string(a.binding) + ", which has " +
-                                    std::to_string(size) + " bytes");
+    fail(ErrorCode::OutOfRange, "VertexAttribute at location " + std::to_string(a.location) + ": " + what +
+                                    " " + std::to_string(element) + " reads bytes up to " +
+                                    std::to_string(end) + " of buffer " + std::to_string(a.binding) +
+                                    ", which has " + std::to_string(size) + " bytes");
   }
 }
 }  // namespace
@@ -214,7 +225,8 @@ DrawExtent validateDraw(const Framebuffer& fb, const PipelineState& state, const
   // The vertices the draw reads.
   int64_t lo = INT64_MAX, hi = INT64_MIN;
   if (args.indexed) {
-    if (!inputs.indexBuffer) fail(ErrorCode::InvalidArgument, "DrawArgs: indexed draw without an index buffer");
+    if (!inputs.indexBuffer)
+      fail(ErrorCode::InvalidArgument, "DrawArgs: indexed draw without an index buffer");
     checkEnum("VertexInputs::indexType", inputs.indexType, IndexType::UInt32);
     const uint64_t isz = indexTypeSize(inputs.indexType);
     const uint64_t end = inputs.indexOffset + (uint64_t(args.first) + args.count) * isz;
@@ -224,8 +236,8 @@ DrawExtent validateDraw(const Framebuffer& fb, const PipelineState& state, const
     }
     if (end > inputs.indexBuffer->size()) {
       fail(ErrorCode::OutOfRange, "DrawArgs: indices " + std::to_string(args.first) + ".." +
-                                      std::to_string(uint64_t(args.first) + args.count - 1) + " read bytes up to " +
-                                      std::to_string(end) + " of an index buffer of " +
+                                      std::to_string(uint64_t(args.first) + args.count - 1) +
+                                      " read bytes up to " + std::to_string(end) + " of an index buffer of " +
                                       std::to_string(inputs.indexBuffer->size()) + " bytes");
     }
     const uint32_t restart = restartIndex(inputs.indexType);
@@ -234,9 +246,9 @@ DrawExtent validateDraw(const Framebuffer& fb, const PipelineState& state, const
       if (state.primitiveRestart && index == restart) continue;
       const int64_t v = int64_t(index) + args.baseVertex;
       if (v < 0 || v > int64_t(UINT32_MAX)) {
-        fail(ErrorCode::OutOfRange, "DrawArgs: index " + std::to_string(index) + " at position " + std::to_string(i) +
-                                        " plus baseVertex " + std::to_string(args.baseVertex) +
-                                        " is not a valid vertex number");
+        fail(ErrorCode::OutOfRange, "DrawArgs: index " + std::to_string(index) + " at position " +
+                                        std::to_string(i) + " plus baseVertex " +
+                                        std::to_string(args.baseVertex) + " is not a valid vertex number");
       }
       lo = std::min(lo, v);
       hi = std::max(hi, v);
@@ -261,7 +273,8 @@ DrawExtent validateDraw(const Framebuffer& fb, const PipelineState& state, const
     if (b.rate == VertexRate::PerVertex) {
       if (extent.anyVertex) checkElement(inputs, a, extent.maxVertex, "vertex");
     } else {
-      checkElement(inputs, a, uint64_t(args.firstInstance) + (args.instanceCount - 1) / b.divisor, "instance element");
+      checkElement(inputs, a, uint64_t(args.firstInstance) + (args.instanceCount - 1) / b.divisor,
+                   "instance element");
     }
   }
   return extent;

@@ -16,11 +16,13 @@ setup::WindowPosition snapped(const setup::ViewportTransform& vp, const float* v
   return w;
 }
 
-bool inside(const setup::PixelRect& r, int x, int y) { return x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1; }
+bool inside(const setup::PixelRect& r, int x, int y) {
+  return x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1;
+}
 }  // namespace
 
-bool rasterizeLine(const LineContext& ctx, const float* a, const float* b,
-                   const InterpolationInfo& info, output::FragmentBackend& backend) {
+bool rasterizeLine(const LineContext& ctx, const float* a, const float* b, const InterpolationInfo& info,
+                   output::FragmentBackend& backend) {
   const setup::WindowPosition p0 = snapped(ctx.viewport, a), p1 = snapped(ctx.viewport, b);
   const float dx = p1.x - p0.x, dy = p1.y - p0.y;
   if (dx == 0.0f && dy == 0.0f) return false;

@@ -21,8 +21,8 @@ struct InterpolationInfo {
 
 // Rasterizes the part of `t` inside `clip` (whose corners are at even pixel
 // coordinates, so that no 2x2 quad straddles it: tiles of the threaded path).
-void rasterizeTriangle(const setup::TriangleSetup& t, const InterpolationInfo& info, const setup::PixelRect& clip,
-                       output::FragmentBackend& backend);
+void rasterizeTriangle(const setup::TriangleSetup& t, const InterpolationInfo& info,
+                       const setup::PixelRect& clip, output::FragmentBackend& backend);
 
 struct LineContext {
   setup::ViewportTransform viewport;
@@ -34,8 +34,8 @@ struct LineContext {
 // in the half-open span from the first to the second end point, in the row
 // (column) the line crosses there, widened to `width` along the minor axis.
 // Returns false when the line produced no fragments.
-bool rasterizeLine(const LineContext& ctx, const float* a, const float* b,
-                   const InterpolationInfo& info, output::FragmentBackend& backend);
+bool rasterizeLine(const LineContext& ctx, const float* a, const float* b, const InterpolationInfo& info,
+                   output::FragmentBackend& backend);
 
 struct PointContext {
   setup::ViewportTransform viewport;

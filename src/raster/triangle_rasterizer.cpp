@@ -8,8 +8,8 @@
 
 namespace tessera::raster {
 
-void rasterizeTriangle(const setup::TriangleSetup& t, const InterpolationInfo& info, const setup::PixelRect& clip,
-                       output::FragmentBackend& backend) {
+void rasterizeTriangle(const setup::TriangleSetup& t, const InterpolationInfo& info,
+                       const setup::PixelRect& clip, output::FragmentBackend& backend) {
   constexpr int64_t kHalf = kSubpixelOne / 2;
   const setup::PixelRect r{std::max(t.bounds.x0, clip.x0), std::max(t.bounds.y0, clip.y0),
                            std::min(t.bounds.x1, clip.x1), std::min(t.bounds.y1, clip.y1)};

@@ -26,7 +26,8 @@ float polygonOffset(const TriangleSetupContext& ctx, const TriangleSetup& t) {
   double r;
   if (ctx.floatDepth) {
     // 2^(e - 23), e the exponent of the largest |z| of the triangle.
-    const double zmax = std::max({std::fabs(double(t.z[0])), std::fabs(double(t.z[1])), std::fabs(double(t.z[2]))});
+    const double zmax =
+        std::max({std::fabs(double(t.z[0])), std::fabs(double(t.z[1])), std::fabs(double(t.z[2]))});
     int e = 0;
     std::frexp(zmax, &e);  // zmax = f 2^e with f in [0.5, 1)
     r = zmax > 0.0 ? std::ldexp(1.0, e - 1 - 23) : std::ldexp(1.0, -149);

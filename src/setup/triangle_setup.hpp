@@ -38,10 +38,10 @@ struct TriangleSetup {
   float z[3];          // window depth
   float invW[3];       // 1 / clip w
   std::array<std::array<float, kMaxVaryings>, 3> varyings;
-  float invArea;       // 1 / float(area2)
-  float depthBias;     // polygon offset, added to the interpolated depth
+  float invArea;    // 1 / float(area2)
+  float depthBias;  // polygon offset, added to the interpolated depth
   bool frontFacing;
-  PixelRect bounds;    // pixels whose centres may be inside, clipped to the scissor
+  PixelRect bounds;  // pixels whose centres may be inside, clipped to the scissor
 
   // E_i at the fixed-point point (px, py).
   int64_t edge(int i, int64_t px, int64_t py) const {
@@ -63,7 +63,7 @@ struct TriangleSetupContext {
   CullMode cullMode = CullMode::None;
   FrontFace frontFace = FrontFace::CounterClockwise;
   float biasConstant = 0, biasSlope = 0, biasClamp = 0;
-  int depthBits = 32;         // of the depth target (r of the polygon offset)
+  int depthBits = 32;  // of the depth target (r of the polygon offset)
   bool floatDepth = true;
   int varyingCount = 0;
 };

@@ -1,10 +1,10 @@
-#include <tessera/simd/lanes.hpp>
-
-#include <gtest/gtest.h>
-
 #include <bit>
 #include <cmath>
 #include <limits>
+
+#include <gtest/gtest.h>
+
+#include <tessera/simd/lanes.hpp>
 
 namespace tessera::simd {
 namespace {
@@ -12,8 +12,8 @@ namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 // Edge inputs every width must treat alike: zeros, infinities, NaN, denormals.
-constexpr float kEdgeInputs[16] = {0.0f, -0.0f, 1.0f, -1.0f, kInf, -kInf, kNaN, 1e-45f,
-                                   -1e-45f, 1e-38f, 3.4e38f, 0.5f, 1.5f, 2.5f, -2.5f, 1e30f};
+constexpr float kEdgeInputs[16] = {0.0f,    -0.0f,  1.0f,    -1.0f, kInf, -kInf, kNaN,  1e-45f,
+                                   -1e-45f, 1e-38f, 3.4e38f, 0.5f,  1.5f, 2.5f,  -2.5f, 1e30f};
 
 template <int N> Float<N> loadEdge(int start) {
   Float<N> f;
@@ -25,12 +25,12 @@ template <int N> Float<N> loadEdge(int start) {
 template <int N> void expectLanewiseEqualsScalar() {
   for (int s = 0; s < 16; ++s) {
     const Float<N> a = loadEdge<N>(s), b = loadEdge<N>(s + 5);
-    const Float<N> results[] = {a + b, a - b, a * b, a / b, sqrt(a), floor(a), min(a, b), max(a, b), abs(a),
-                                roundEven(a)};
+    const Float<N> results[] = {a + b,    a - b,     a * b,     a / b,  sqrt(a),
+                                floor(a), min(a, b), max(a, b), abs(a), roundEven(a)};
     for (int i = 0; i < N; ++i) {
       const float x = a[i], y = b[i];
-      const float expected[] = {x + y, x - y, x * y, x / y, std::sqrt(x), std::floor(x), x < y ? x : y,
-                                x > y ? x : y, std::fabs(x), std::nearbyint(x)};
+      const float expected[] = {x + y,         x - y,         x * y,         x / y,        std::sqrt(x),
+                                std::floor(x), x < y ? x : y, x > y ? x : y, std::fabs(x), std::nearbyint(x)};
       for (int k = 0; k < 10; ++k) {
         EXPECT_EQ(std::bit_cast<uint32_t>(results[k][i]), std::bit_cast<uint32_t>(expected[k]))
             << "N=" << N << " op " << k << " lane " << i << " a=" << x << " b=" << y;

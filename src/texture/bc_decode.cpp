@@ -4,6 +4,7 @@
 
 #include <tessera/core/error.hpp>
 #include <tessera/texture/compressed.hpp>
+#include <tessera/texture/texture.hpp>
 
 namespace tessera {
 namespace {
@@ -15,7 +16,8 @@ uint64_t load64(const uint8_t* p) { return uint64_t{load32(p)} | uint64_t{load32
 
 // RGB565 widened to 8 bits per channel by bit replication (KDFS 19.1).
 void expand565(uint32_t c, int rgb[3]) {
-  const int r = static_cast<int>(c >> 11) & 31, g = static_cast<int>(c >> 5) & 63, b = static_cast<int>(c) & 31;
+  const int r = static_cast<int>(c >> 11) & 31, g = static_cast<int>(c >> 5) & 63,
+            b = static_cast<int>(c) & 31;
   rgb[0] = r << 3 | r >> 2;
   rgb[1] = g << 2 | g >> 4;
   rgb[2] = b << 3 | b >> 2;
@@ -142,8 +144,8 @@ CompressedImage::CompressedImage(BcFormat format, int width, int height, int lev
     : format_(format), srgb_(srgb) {
   const std::string what = std::string("CompressedImage(") + toString(format) + ")";
   if (width < 1 || height < 1) {
-    throw Error(ErrorCode::InvalidArgument,
-                what + ": size " + std::to_string(width) + "x" + std::to_string(height) + " is not at least 1x1");
+    throw Error(ErrorCode::InvalidArgument, what + ": size " + std::to_string(width) + "x" +
+                                                std::to_string(height) + " is not at least 1x1");
   }
   if (width > kMaxImageSide || height > kMaxImageSide || int64_t{width} * height > kMaxImagePixels) {
     throw Error(ErrorCode::LimitExceeded, what + ": size " + std::to_string(width) + "x" +
@@ -177,16 +179,16 @@ CompressedImage::CompressedImage(BcFormat format, int width, int height, int lev
 
 int CompressedImage::width(int level) const {
   if (level < 0 || level >= levels_) {
-    throw Error(ErrorCode::OutOfRange, "CompressedImage: level " + std::to_string(level) + " of an image with " +
-                                           std::to_string(levels_) + " levels");
+    throw Error(ErrorCode::OutOfRange, "CompressedImage: level " + std::to_string(level) +
+                                           " of an image with " + std::to_string(levels_) + " levels");
   }
   return (width_ >> level) > 1 ? width_ >> level : 1;
 }
 
 int CompressedImage::height(int level) const {
   if (level < 0 || level >= levels_) {
-    throw Error(ErrorCode::OutOfRange, "CompressedImage: level " + std::to_string(level) + " of an image with " +
-                                           std::to_string(levels_) + " levels");
+    throw Error(ErrorCode::OutOfRange, "CompressedImage: level " + std::to_string(level) +
+                                           " of an image with " + std::to_string(levels_) + " levels");
   }
   return (height_ >> level) > 1 ? height_ >> level : 1;
 }
@@ -211,9 +213,9 @@ const uint8_t* CompressedImage::block(int blockX, int blockY, int level) const {
 Rgba8 CompressedImage::texel(int x, int y, int level) const {
   const int w = width(level), h = height(level);
   if (x < 0 || y < 0 || x >= w || y >= h) {
-    throw Error(ErrorCode::OutOfRange, "CompressedImage::texel(" + std::to_string(x) + ", " + std::to_string(y) +
-                                           ") outside the " + std::to_string(w) + "x" + std::to_string(h) +
-                                           " level " + std::to_string(level));
+    throw Error(ErrorCode::OutOfRange, "CompressedImage::texel(" + std::to_string(x) + ", " +
+                                           std::to_string(y) + ") outside the " + std::to_string(w) + "x" +
+                                           std::to_string(h) + " level " + std::to_string(level));
   }
   return decodeBcTexel(format_, block(x / 4, y / 4, level), (y % 4) * 4 + x % 4);
 }
@@ -228,7 +230,8 @@ Image8 CompressedImage::decodeLevel(int level) const {
       for (int ty = 0; ty < 4 && by * 4 + ty < h; ++ty) {
         for (int tx = 0; tx < 4 && bx * 4 + tx < w; ++tx) {
           uint8_t* dst = image.rgba.data() + (static_cast<size_t>(by * 4 + ty) * static_cast<size_t>(w) +
-                                              static_cast<size_t>(bx * 4 + tx)) * 4;
+                                              static_cast<size_t>(bx * 4 + tx)) *
+                                                 4;
           for (int ch = 0; ch < 4; ++ch) dst[ch] = texels[(ty * 4 + tx) * 4 + ch];
         }
       }
@@ -246,12 +249,24 @@ std::vector<Image8> CompressedImage::decodeAll() const {
 
 size_t CompressedImage::rgba8Bytes() const {
   size_t total = 0;
-  for (int l = 0; l < levels_; ++l) total += static_cast<size_t>(width(l)) * static_cast<size_t>(height(l)) * 4;
+  for (int l = 0; l < levels_; ++l)
+    total += static_cast<size_t>(width(l)) * static_cast<size_t>(height(l)) * 4;
   return total;
 }
 
 double CompressedImage::storageRatioVsRgba8() const {
   return blocks_.empty() ? 0.0 : static_cast<double>(rgba8Bytes()) / static_cast<double>(blocks_.size());
+}
+
+Texture toTexture(const CompressedImage& image) {
+  if (image.empty()) throw Error(ErrorCode::InvalidArgument, "toTexture: empty CompressedImage");
+  Texture texture = Texture::make2D(image.srgb() ? TextureFormat::SRGB8_A8 : TextureFormat::RGBA8_UNorm,
+                                    image.width(0), image.height(0), image.levels());
+  for (int l = 0; l < image.levels(); ++l) {
+    const Image8 level = image.decodeLevel(l);
+    texture.upload(l, level.rgba.data(), level.rgba.size());
+  }
+  return texture;
 }
 
 }  // namespace tessera

@@ -19,6 +19,7 @@
 
 #include <tessera/core/error.hpp>
 #include <tessera/texture/compressed.hpp>
+#include <tessera/texture/texture.hpp>
 
 namespace tessera {
 namespace {
@@ -33,14 +34,20 @@ Rgb expand(uint16_t c) {
 
 // Exact value of the spec's weighted mean, rounded to nearest (no ties occur for /3, /5, /7).
 int roundedMean(int a, int wa, int b, int wb) {
-  return static_cast<int>(std::floor((static_cast<double>(wa) * a + static_cast<double>(wb) * b) / (wa + wb) + 0.5));
+  return static_cast<int>(
+      std::floor((static_cast<double>(wa) * a + static_cast<double>(wb) * b) / (wa + wb) + 0.5));
 }
 int truncatedMean(int a, int wa, int b, int wb) { return (wa * a + wb * b) / (wa + wb); }
 
 std::vector<uint8_t> bc1Block(uint16_t c0, uint16_t c1, uint32_t indices) {
-  return {static_cast<uint8_t>(c0), static_cast<uint8_t>(c0 >> 8), static_cast<uint8_t>(c1),
-          static_cast<uint8_t>(c1 >> 8), static_cast<uint8_t>(indices), static_cast<uint8_t>(indices >> 8),
-          static_cast<uint8_t>(indices >> 16), static_cast<uint8_t>(indices >> 24)};
+  return {static_cast<uint8_t>(c0),
+          static_cast<uint8_t>(c0 >> 8),
+          static_cast<uint8_t>(c1),
+          static_cast<uint8_t>(c1 >> 8),
+          static_cast<uint8_t>(indices),
+          static_cast<uint8_t>(indices >> 8),
+          static_cast<uint8_t>(indices >> 16),
+          static_cast<uint8_t>(indices >> 24)};
 }
 
 // Texel i gets colour index i % 4: 0b11100100 repeated.
@@ -53,7 +60,8 @@ TEST(BcDecode, Bc1FourColourModeHandValues) {
   decodeBcBlock(BcFormat::Bc1, block.data(), out);
   const uint8_t expected[4][4] = {{255, 0, 0, 255}, {0, 0, 255, 255}, {170, 0, 85, 255}, {85, 0, 170, 255}};
   for (int i = 0; i < 16; ++i) {
-    for (int c = 0; c < 4; ++c) EXPECT_EQ(out[4 * i + c], expected[i % 4][c]) << "texel " << i << " channel " << c;
+    for (int c = 0; c < 4; ++c)
+      EXPECT_EQ(out[4 * i + c], expected[i % 4][c]) << "texel " << i << " channel " << c;
   }
 }
 
@@ -145,7 +153,11 @@ TEST(BcDecode, Bc3SixValueAlpha) {
   const auto other = bc3Block(17, 100, indices);
   for (int i = 0; i < 16; ++i) {
     const int k = indices[i];
-    const int want = k == 0 ? 17 : k == 1 ? 100 : k == 6 ? 0 : k == 7 ? 255 : roundedMean(17, 6 - k, 100, k - 1);
+    const int want = k == 0   ? 17
+                     : k == 1 ? 100
+                     : k == 6 ? 0
+                     : k == 7 ? 255
+                              : roundedMean(17, 6 - k, 100, k - 1);
     EXPECT_EQ(decodeBcTexel(BcFormat::Bc3, other.data(), i)[3], want) << "index " << k;
   }
   // Equal endpoints are the six-value mode too.
@@ -177,7 +189,8 @@ void checkAgainstSquish(BcFormat format, const uint8_t* block, const uint8_t* sq
   ASSERT_GT(c0, c1);  // four-colour blocks
   const Rgb e0 = expand(c0), e1 = expand(c1);
   const int a0 = block[0], a1 = block[1];
-  const uint32_t indices = colour[4] | colour[5] << 8 | colour[6] << 16 | static_cast<uint32_t>(colour[7]) << 24;
+  const uint32_t indices =
+      colour[4] | colour[5] << 8 | colour[6] << 16 | static_cast<uint32_t>(colour[7]) << 24;
   uint64_t alphaBits = 0;
   for (int k = 0; k < 6; ++k) alphaBits |= static_cast<uint64_t>(block[2 + k]) << (8 * k);
   uint8_t out[64];
@@ -260,7 +273,8 @@ TEST(CompressedImage, SizesAndRatios) {
   const CompressedImage bc3(BcFormat::Bc3, 64, 32, 1, std::vector<uint8_t>(16 * 8 * 16));
   EXPECT_EQ(bc3.storageRatioVsRgba8(), 4.0);
   // With the small padded levels of a full chain the ratio drops below nominal.
-  const CompressedImage chain(BcFormat::Bc1, 64, 64, 7, std::vector<uint8_t>(CompressedImage::totalBytes(BcFormat::Bc1, 64, 64, 7)));
+  const CompressedImage chain(BcFormat::Bc1, 64, 64, 7,
+                              std::vector<uint8_t>(CompressedImage::totalBytes(BcFormat::Bc1, 64, 64, 7)));
   EXPECT_LT(chain.storageRatioVsRgba8(), 8.0);
   EXPECT_GT(chain.storageRatioVsRgba8(), 7.0);
 }
@@ -323,6 +337,22 @@ TEST(CompressedImage, TexelDecodesOnDemandAcrossBlocksAndLevels) {
     }
   }
   EXPECT_EQ(image.decodeAll().size(), 3u);
+
+  // The bridge to the texture module: every level decoded into an RGBA8 Texture.
+  const Texture texture = toTexture(image);
+  EXPECT_EQ(texture.format(), TextureFormat::RGBA8_UNorm);
+  ASSERT_EQ(texture.levels(), 3);
+  for (int l = 0; l < 3; ++l) {
+    for (int y = 0; y < image.height(l); ++y) {
+      for (int x = 0; x < image.width(l); ++x) {
+        const Rgba8 t = image.texel(x, y, l);
+        const Vec4f v = texture.texel(l, x, y);
+        for (int c = 0; c < 4; ++c) ASSERT_EQ(v[c], static_cast<float>(t[c]) / 255.0f);
+      }
+    }
+  }
+  const CompressedImage srgb(BcFormat::Bc3, 4, 4, 1, std::vector<uint8_t>(16), true);
+  EXPECT_EQ(toTexture(srgb).format(), TextureFormat::SRGB8_A8);
 }
 
 }  // namespace

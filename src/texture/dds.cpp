@@ -14,6 +14,7 @@
 
 #include <tessera/core/error.hpp>
 #include <tessera/texture/dds.hpp>
+#include <tessera/texture/texture.hpp>
 
 namespace tessera {
 namespace {
@@ -93,8 +94,9 @@ Channel channelOf(uint32_t mask, uint32_t bitCount, const char* maskName, const 
   if (bitCount < 32 && (uint64_t{mask} >> bitCount) != 0) {
     char text[64];
     std::snprintf(text, sizeof text, "0x%08x", mask);
-    fail(ErrorCode::Format, name, std::string("header field ddspf.") + maskName + " is " + text +
-                                      ", which has bits above dwRGBBitCount = " + std::to_string(bitCount));
+    fail(ErrorCode::Format, name,
+         std::string("header field ddspf.") + maskName + " is " + text +
+             ", which has bits above dwRGBBitCount = " + std::to_string(bitCount));
   }
   c.present = true;
   c.shift = std::countr_zero(mask);
@@ -103,8 +105,8 @@ Channel channelOf(uint32_t mask, uint32_t bitCount, const char* maskName, const 
   if ((uint64_t{mask} >> c.shift) != c.max) {
     char text[64];
     std::snprintf(text, sizeof text, "0x%08x", mask);
-    fail(ErrorCode::Unsupported, name, std::string("header field ddspf.") + maskName + " is " + text +
-                                           ", not a contiguous run of bits");
+    fail(ErrorCode::Unsupported, name,
+         std::string("header field ddspf.") + maskName + " is " + text + ", not a contiguous run of bits");
   }
   return c;
 }
@@ -137,7 +139,8 @@ void setMasks(Layout& l, uint32_t r, uint32_t g, uint32_t b, uint32_t a) {
 // The DX10 header's format.
 void readDx10(const uint8_t* d, Layout& l, const std::string& name) {
   const uint32_t format = le32(d), dimension = le32(d + 4), misc = le32(d + 8), arraySize = le32(d + 12);
-  if (misc & kMiscTextureCube) fail(ErrorCode::Unsupported, name, "cube maps are not supported (DX10 miscFlag)");
+  if (misc & kMiscTextureCube)
+    fail(ErrorCode::Unsupported, name, "cube maps are not supported (DX10 miscFlag)");
   if (dimension != kDimensionTexture2d) {
     fail(ErrorCode::Unsupported, name,
          "DX10 header field resourceDimension is " + std::to_string(dimension) +
@@ -145,16 +148,40 @@ void readDx10(const uint8_t* d, Layout& l, const std::string& name) {
   }
   if (arraySize == 0) fail(ErrorCode::Format, name, "DX10 header field arraySize is 0, expected at least 1");
   if (arraySize != 1) {
-    fail(ErrorCode::Unsupported, name,
-         "DX10 header field arraySize is " + std::to_string(arraySize) + "; texture arrays are not supported");
+    fail(
+        ErrorCode::Unsupported, name,
+        "DX10 header field arraySize is " + std::to_string(arraySize) + "; texture arrays are not supported");
   }
   l.description = "DXGI format " + std::to_string(format);
   switch (format) {
-    case 71: case 72: l.kind = Kind::Bc; l.bc = BcFormat::Bc1; l.srgb = format == 72; return;
-    case 74: case 75: l.kind = Kind::Bc; l.bc = BcFormat::Bc2; l.srgb = format == 75; return;
-    case 77: case 78: l.kind = Kind::Bc; l.bc = BcFormat::Bc3; l.srgb = format == 78; return;
-    case 28: case 29: setMasks(l, 0xffu, 0xff00u, 0xff0000u, 0xff000000u); l.srgb = format == 29; return;
-    case 87: case 91: setMasks(l, 0xff0000u, 0xff00u, 0xffu, 0xff000000u); l.srgb = format == 91; return;
+    case 71:
+    case 72:
+      l.kind = Kind::Bc;
+      l.bc = BcFormat::Bc1;
+      l.srgb = format == 72;
+      return;
+    case 74:
+    case 75:
+      l.kind = Kind::Bc;
+      l.bc = BcFormat::Bc2;
+      l.srgb = format == 75;
+      return;
+    case 77:
+    case 78:
+      l.kind = Kind::Bc;
+      l.bc = BcFormat::Bc3;
+      l.srgb = format == 78;
+      return;
+    case 28:
+    case 29:
+      setMasks(l, 0xffu, 0xff00u, 0xff0000u, 0xff000000u);
+      l.srgb = format == 29;
+      return;
+    case 87:
+    case 91:
+      setMasks(l, 0xff0000u, 0xff00u, 0xffu, 0xff000000u);
+      l.srgb = format == 91;
+      return;
     default:
       fail(ErrorCode::Unsupported, name,
            "DX10 header field dxgiFormat is " + std::to_string(format) +
@@ -164,9 +191,11 @@ void readDx10(const uint8_t* d, Layout& l, const std::string& name) {
 
 DdsTexture parse(const uint8_t* data, size_t size, const std::string& name) {
   if (size < 4) fail(ErrorCode::Format, name, "truncated: " + std::to_string(size) + " bytes, no DDS magic");
-  if (le32(data) != kMagic) fail(ErrorCode::Format, name, "not a DDS file (the first 4 bytes are not \"DDS \")");
+  if (le32(data) != kMagic)
+    fail(ErrorCode::Format, name, "not a DDS file (the first 4 bytes are not \"DDS \")");
   if (size < kHeaderOffset + kHeaderBytes) {
-    fail(ErrorCode::Format, name, "truncated: the DDS_HEADER needs 128 bytes, the file has " + std::to_string(size));
+    fail(ErrorCode::Format, name,
+         "truncated: the DDS_HEADER needs 128 bytes, the file has " + std::to_string(size));
   }
   const Header h = readHeader(data + kHeaderOffset);
   if (h.size != kHeaderBytes) fail(ErrorCode::Format, name, field("dwSize", h.size) + ", expected 124");
@@ -182,9 +211,9 @@ DdsTexture parse(const uint8_t* data, size_t size, const std::string& name) {
          field("dwHeight", h.height) + ", above the limit of " + std::to_string(kMaxImageSide));
   }
   if (uint64_t{h.width} * h.height > static_cast<uint64_t>(kMaxImagePixels)) {
-    fail(ErrorCode::LimitExceeded, name, "size " + std::to_string(h.width) + "x" + std::to_string(h.height) +
-                                             " is above the limit of " + std::to_string(kMaxImagePixels) +
-                                             " pixels");
+    fail(ErrorCode::LimitExceeded, name,
+         "size " + std::to_string(h.width) + "x" + std::to_string(h.height) + " is above the limit of " +
+             std::to_string(kMaxImagePixels) + " pixels");
   }
   if (h.caps2 & kCaps2Cubemap) fail(ErrorCode::Unsupported, name, "cube maps are not supported (dwCaps2)");
   if ((h.caps2 & kCaps2Volume) || h.depth > 1) {
@@ -195,8 +224,9 @@ DdsTexture parse(const uint8_t* data, size_t size, const std::string& name) {
   int levels = 1;
   if ((h.flags & kDdsdMipMapCount) && h.mipMapCount != 0) {
     if (h.mipMapCount > static_cast<uint32_t>(most)) {
-      fail(ErrorCode::Format, name, field("dwMipMapCount", h.mipMapCount) +
-                                        ", more than log2(max(width, height)) + 1 = " + std::to_string(most));
+      fail(ErrorCode::Format, name,
+           field("dwMipMapCount", h.mipMapCount) +
+               ", more than log2(max(width, height)) + 1 = " + std::to_string(most));
     }
     levels = static_cast<int>(h.mipMapCount);
   }
@@ -205,15 +235,25 @@ DdsTexture parse(const uint8_t* data, size_t size, const std::string& name) {
   size_t offset = kHeaderOffset + kHeaderBytes;
   if (h.pfFlags & kDdpfFourCc) {
     switch (h.pfFourCc) {
-      case fourCc("DXT1"): layout.kind = Kind::Bc; layout.bc = BcFormat::Bc1; break;
+      case fourCc("DXT1"):
+        layout.kind = Kind::Bc;
+        layout.bc = BcFormat::Bc1;
+        break;
       case fourCc("DXT2"):
-      case fourCc("DXT3"): layout.kind = Kind::Bc; layout.bc = BcFormat::Bc2; break;
+      case fourCc("DXT3"):
+        layout.kind = Kind::Bc;
+        layout.bc = BcFormat::Bc2;
+        break;
       case fourCc("DXT4"):
-      case fourCc("DXT5"): layout.kind = Kind::Bc; layout.bc = BcFormat::Bc3; break;
+      case fourCc("DXT5"):
+        layout.kind = Kind::Bc;
+        layout.bc = BcFormat::Bc3;
+        break;
       case fourCc("DX10"):
         if (size < offset + kDx10Bytes) {
-          fail(ErrorCode::Format, name,
-               "truncated: the DDS_HEADER_DXT10 needs 148 bytes in all, the file has " + std::to_string(size));
+          fail(
+              ErrorCode::Format, name,
+              "truncated: the DDS_HEADER_DXT10 needs 148 bytes in all, the file has " + std::to_string(size));
         }
         readDx10(data + offset, layout, name);
         offset += kDx10Bytes;
@@ -226,7 +266,8 @@ DdsTexture parse(const uint8_t* data, size_t size, const std::string& name) {
     if (layout.description.empty()) layout.description = fourCcText(h.pfFourCc);
   } else if (h.pfFlags & (kDdpfRgb | kDdpfLuminance | kDdpfAlpha)) {
     if (h.pfBitCount != 8 && h.pfBitCount != 16 && h.pfBitCount != 24 && h.pfBitCount != 32) {
-      fail(ErrorCode::Unsupported, name, field("ddspf.dwRGBBitCount", h.pfBitCount) + "; supported: 8, 16, 24, 32");
+      fail(ErrorCode::Unsupported, name,
+           field("ddspf.dwRGBBitCount", h.pfBitCount) + "; supported: 8, 16, 24, 32");
     }
     layout.bitCount = h.pfBitCount;
     const bool alpha = (h.pfFlags & (kDdpfAlphaPixels | kDdpfAlpha)) != 0;
@@ -237,30 +278,32 @@ DdsTexture parse(const uint8_t* data, size_t size, const std::string& name) {
       setMasks(layout, h.pfMask[0], 0, 0, alpha ? h.pfMask[3] : 0);
     } else {
       setMasks(layout, 0, 0, 0, h.pfMask[3]);
-      if (h.pfMask[3] == 0) fail(ErrorCode::Format, name, "header field ddspf.dwABitMask is 0 in a DDPF_ALPHA format");
+      if (h.pfMask[3] == 0)
+        fail(ErrorCode::Format, name, "header field ddspf.dwABitMask is 0 in a DDPF_ALPHA format");
     }
     layout.description = std::to_string(h.pfBitCount) + "-bit uncompressed";
   } else {
     char text[32];
     std::snprintf(text, sizeof text, "0x%08x", h.pfFlags);
-    fail(ErrorCode::Unsupported, name, std::string("header field ddspf.dwFlags is ") + text +
-                                           ": neither DDPF_FOURCC, DDPF_RGB, DDPF_LUMINANCE nor DDPF_ALPHA");
+    fail(ErrorCode::Unsupported, name,
+         std::string("header field ddspf.dwFlags is ") + text +
+             ": neither DDPF_FOURCC, DDPF_RGB, DDPF_LUMINANCE nor DDPF_ALPHA");
   }
 
   // The bytes every level needs, against the bytes the file holds (sizes <= 2^28 texels: no overflow).
   uint64_t need = 0;
   for (int l = 0; l < levels; ++l) {
     const int w = std::max(1, width >> l), hh = std::max(1, height >> l);
-    need += layout.kind == Kind::Bc ? CompressedImage::levelBytes(layout.bc, w, hh)
-                                    : (uint64_t{static_cast<uint32_t>(w)} * layout.bitCount + 7) / 8 *
-                                          static_cast<uint64_t>(hh);
+    need += layout.kind == Kind::Bc
+                ? CompressedImage::levelBytes(layout.bc, w, hh)
+                : (uint64_t{static_cast<uint32_t>(w)} * layout.bitCount + 7) / 8 * static_cast<uint64_t>(hh);
   }
   const uint64_t have = size - offset;
   if (have < need) {
-    fail(ErrorCode::Format, name, "truncated: " + std::to_string(levels) + " level(s) of " + std::to_string(width) +
-                                      "x" + std::to_string(height) + " " + layout.description + " need " +
-                                      std::to_string(need) + " bytes after the header, the file has " +
-                                      std::to_string(have));
+    fail(ErrorCode::Format, name,
+         "truncated: " + std::to_string(levels) + " level(s) of " + std::to_string(width) + "x" +
+             std::to_string(height) + " " + layout.description + " need " + std::to_string(need) +
+             " bytes after the header, the file has " + std::to_string(have));
   }
 
   DdsTexture out;
@@ -268,8 +311,9 @@ DdsTexture parse(const uint8_t* data, size_t size, const std::string& name) {
   const uint8_t* pixels = data + offset;
   if (layout.kind == Kind::Bc) {
     out.compressed = true;
-    out.blocks = CompressedImage(layout.bc, width, height, levels,
-                                 std::vector<uint8_t>(pixels, pixels + static_cast<size_t>(need)), layout.srgb);
+    out.blocks =
+        CompressedImage(layout.bc, width, height, levels,
+                        std::vector<uint8_t>(pixels, pixels + static_cast<size_t>(need)), layout.srgb);
     return out;
   }
   Channel ch[4];
@@ -303,6 +347,18 @@ Image8 DdsTexture::decodeLevel(int level) const {
                                            std::to_string(levels.size()) + " levels");
   }
   return levels[static_cast<size_t>(level)];
+}
+
+Texture toTexture(const DdsTexture& dds) {
+  if (dds.compressed) return toTexture(dds.blocks);
+  if (dds.levels.empty()) throw Error(ErrorCode::InvalidArgument, "toTexture: empty DdsTexture");
+  Texture texture =
+      Texture::make2D(dds.srgb ? TextureFormat::SRGB8_A8 : TextureFormat::RGBA8_UNorm, dds.levels[0].width,
+                      dds.levels[0].height, static_cast<int>(dds.levels.size()));
+  for (size_t l = 0; l < dds.levels.size(); ++l) {
+    texture.upload(static_cast<int>(l), dds.levels[l].rgba.data(), dds.levels[l].rgba.size());
+  }
+  return texture;
 }
 
 DdsTexture decodeDds(const uint8_t* data, size_t size, const std::string& name) {

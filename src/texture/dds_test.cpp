@@ -13,6 +13,7 @@
 
 #include <tessera/core/error.hpp>
 #include <tessera/texture/dds.hpp>
+#include <tessera/texture/texture.hpp>
 
 namespace tessera {
 namespace {
@@ -43,8 +44,8 @@ struct PixelFormat {
 
 Bytes header(uint32_t width, uint32_t height, uint32_t mips, const PixelFormat& pf) {
   Bytes b;
-  put32(b, 0x20534444u);                               // "DDS "
-  put32(b, 124);                                       // dwSize
+  put32(b, 0x20534444u);                                      // "DDS "
+  put32(b, 124);                                              // dwSize
   put32(b, 0x1 | 0x2 | 0x4 | 0x1000 | (mips ? 0x20000 : 0));  // CAPS|HEIGHT|WIDTH|PIXELFORMAT|MIPMAPCOUNT
   put32(b, height);
   put32(b, width);
@@ -52,12 +53,12 @@ Bytes header(uint32_t width, uint32_t height, uint32_t mips, const PixelFormat& 
   put32(b, 0);  // dwDepth
   put32(b, mips);
   for (int i = 0; i < 11; ++i) put32(b, 0);  // dwReserved1
-  put32(b, 32);                             // ddspf.dwSize
+  put32(b, 32);                              // ddspf.dwSize
   put32(b, pf.flags);
   put32(b, pf.fourCc);
   put32(b, pf.bitCount);
   for (uint32_t m : pf.masks) put32(b, m);
-  put32(b, 0x1000);  // dwCaps = DDSCAPS_TEXTURE
+  put32(b, 0x1000);                         // dwCaps = DDSCAPS_TEXTURE
   for (int i = 0; i < 4; ++i) put32(b, 0);  // dwCaps2..4, dwReserved2
   EXPECT_EQ(b.size(), 128u);
   return b;
@@ -87,7 +88,9 @@ Bytes dxt1File() {
   return b;
 }
 
-DdsTexture decode(const Bytes& b, const std::string& name = "tex.dds") { return decodeDds(b.data(), b.size(), name); }
+DdsTexture decode(const Bytes& b, const std::string& name = "tex.dds") {
+  return decodeDds(b.data(), b.size(), name);
+}
 
 void expectError(const Bytes& b, ErrorCode code, const std::string& substring) {
   try {
@@ -115,14 +118,20 @@ TEST(Dds, Dxt1WithMipChain) {
   EXPECT_EQ(t.blocks.texel(5, 6, 0), decodeBcTexel(BcFormat::Bc1, file.data() + 128 + 3 * 8, 0));
   EXPECT_EQ(t.blocks.texel(0, 0, 3), decodeBcTexel(BcFormat::Bc1, file.data() + 128 + 6 * 8, 0));
   EXPECT_EQ(t.decodeLevel(2).width, 2);
+  const Texture tex = toTexture(t);
+  EXPECT_EQ(tex.levels(), 4);
+  EXPECT_EQ(tex.width(1), 4);
 }
 
 TEST(Dds, FourCcAndDx10Formats) {
   const struct {
     uint32_t fourCc;
     BcFormat format;
-  } fourCcs[] = {{cc("DXT1"), BcFormat::Bc1}, {cc("DXT2"), BcFormat::Bc2}, {cc("DXT3"), BcFormat::Bc2},
-                 {cc("DXT4"), BcFormat::Bc3}, {cc("DXT5"), BcFormat::Bc3}};
+  } fourCcs[] = {{cc("DXT1"), BcFormat::Bc1},
+                 {cc("DXT2"), BcFormat::Bc2},
+                 {cc("DXT3"), BcFormat::Bc2},
+                 {cc("DXT4"), BcFormat::Bc3},
+                 {cc("DXT5"), BcFormat::Bc3}};
   for (const auto& f : fourCcs) {
     PixelFormat pf;
     pf.fourCc = f.fourCc;
@@ -187,6 +196,9 @@ TEST(Dds, UncompressedThroughMasks) {
   EXPECT_EQ(t.levels[0].rgba[4 * 1 + 2], 100);
   EXPECT_EQ(t.levels[0].rgba[4 * 1 + 3], 255);
   EXPECT_EQ(t.levels[1].rgba, (Bytes{77, 77, 77, 255}));
+  const Texture tex = toTexture(t);
+  EXPECT_EQ(tex.levels(), 2);
+  EXPECT_EQ(tex.texel(0, 1, 0).x, 100.0f / 255.0f);
   PixelFormat a8{0x2, 0, 8, {0, 0, 0, 0xffu}};
   b = header(1, 1, 0, a8);
   b.push_back(9);
@@ -211,7 +223,8 @@ TEST(Dds, MipCountAboveTheChainIsRefused) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ErrorCode::Format);
-    EXPECT_STREQ(e.what(), "tex.dds: header field dwMipMapCount is 40, more than log2(max(width, height)) + 1 = 9");
+    EXPECT_STREQ(e.what(),
+                 "tex.dds: header field dwMipMapCount is 40, more than log2(max(width, height)) + 1 = 9");
   }
 }
 
@@ -299,7 +312,8 @@ TEST(Dds, EveryTruncatedPrefixIsRefused) {
 
 TEST(Dds, ReadsFilesAndNamesThem) {
   const std::string path =
-      (std::filesystem::temp_directory_path() / ("tessera_dds_test_" + std::to_string(::getpid()) + ".dds")).string();
+      (std::filesystem::temp_directory_path() / ("tessera_dds_test_" + std::to_string(::getpid()) + ".dds"))
+          .string();
   const Bytes file = dxt1File();
   {
     std::ofstream out(path, std::ios::binary);

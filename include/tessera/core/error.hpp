@@ -9,13 +9,13 @@
 namespace tessera {
 
 enum class ErrorCode {
-  InvalidArgument,   // a value out of its documented range (enum, size, index)
-  OutOfRange,        // an index or offset past the end of a buffer
-  Mismatch,          // objects that must agree do not (target sizes, formats)
-  Unsupported,       // valid input that this implementation does not handle
-  Io,                // a file could not be read or written
-  Format,            // a file's contents are malformed
-  LimitExceeded,     // a size above the implementation's limits
+  InvalidArgument,  // a value out of its documented range (enum, size, index)
+  OutOfRange,       // an index or offset past the end of a buffer
+  Mismatch,         // objects that must agree do not (target sizes, formats)
+  Unsupported,      // valid input that this implementation does not handle
+  Io,               // a file could not be read or written
+  Format,           // a file's contents are malformed
+  LimitExceeded,    // a size above the implementation's limits
 };
 
 const char* toString(ErrorCode code);

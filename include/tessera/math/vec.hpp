@@ -51,22 +51,25 @@ using Vec4d = Vec4<double>;
 using Vec2i = Vec2<int>;
 
 // ---- component-wise operators ----------------------------------------------
-#define TESSERA_VEC_OPS(V, APPLY)                                                         \
+#define TESSERA_VEC_OPS(V, APPLY)                                                                \
   template <class T> constexpr V<T> operator+(const V<T>& a, const V<T>& b) { return APPLY(+); } \
   template <class T> constexpr V<T> operator-(const V<T>& a, const V<T>& b) { return APPLY(-); } \
   template <class T> constexpr V<T> operator*(const V<T>& a, const V<T>& b) { return APPLY(*); } \
   template <class T> constexpr V<T> operator/(const V<T>& a, const V<T>& b) { return APPLY(/); } \
-  template <class T> constexpr V<T> operator*(const V<T>& a, T s) { return a * V<T>(s); }          \
-  template <class T> constexpr V<T> operator*(T s, const V<T>& a) { return V<T>(s) * a; }          \
-  template <class T> constexpr V<T> operator/(const V<T>& a, T s) { return a / V<T>(s); }          \
-  template <class T> constexpr V<T>& operator+=(V<T>& a, const V<T>& b) { return a = a + b; }      \
-  template <class T> constexpr V<T>& operator-=(V<T>& a, const V<T>& b) { return a = a - b; }      \
-  template <class T> constexpr V<T>& operator*=(V<T>& a, const V<T>& b) { return a = a * b; }      \
+  template <class T> constexpr V<T> operator*(const V<T>& a, T s) { return a * V<T>(s); }        \
+  template <class T> constexpr V<T> operator*(T s, const V<T>& a) { return V<T>(s) * a; }        \
+  template <class T> constexpr V<T> operator/(const V<T>& a, T s) { return a / V<T>(s); }        \
+  template <class T> constexpr V<T>& operator+=(V<T>& a, const V<T>& b) { return a = a + b; }    \
+  template <class T> constexpr V<T>& operator-=(V<T>& a, const V<T>& b) { return a = a - b; }    \
+  template <class T> constexpr V<T>& operator*=(V<T>& a, const V<T>& b) { return a = a * b; }    \
   template <class T> constexpr V<T>& operator*=(V<T>& a, T s) { return a = a * s; }
 
-#define TESSERA_APPLY2(op) {a.x op b.x, a.y op b.y}
-#define TESSERA_APPLY3(op) {a.x op b.x, a.y op b.y, a.z op b.z}
-#define TESSERA_APPLY4(op) {a.x op b.x, a.y op b.y, a.z op b.z, a.w op b.w}
+#define TESSERA_APPLY2(op) \
+  { a.x op b.x, a.y op b.y }
+#define TESSERA_APPLY3(op) \
+  { a.x op b.x, a.y op b.y, a.z op b.z }
+#define TESSERA_APPLY4(op) \
+  { a.x op b.x, a.y op b.y, a.z op b.z, a.w op b.w }
 TESSERA_VEC_OPS(Vec2, TESSERA_APPLY2)
 TESSERA_VEC_OPS(Vec3, TESSERA_APPLY3)
 TESSERA_VEC_OPS(Vec4, TESSERA_APPLY4)
@@ -79,7 +82,9 @@ template <class T> constexpr Vec2<T> operator-(const Vec2<T>& a) { return {-a.x,
 template <class T> constexpr Vec3<T> operator-(const Vec3<T>& a) { return {-a.x, -a.y, -a.z}; }
 template <class T> constexpr Vec4<T> operator-(const Vec4<T>& a) { return {-a.x, -a.y, -a.z, -a.w}; }
 
-template <class T> constexpr bool operator==(const Vec2<T>& a, const Vec2<T>& b) { return a.x == b.x && a.y == b.y; }
+template <class T> constexpr bool operator==(const Vec2<T>& a, const Vec2<T>& b) {
+  return a.x == b.x && a.y == b.y;
+}
 template <class T> constexpr bool operator==(const Vec3<T>& a, const Vec3<T>& b) {
   return a.x == b.x && a.y == b.y && a.z == b.z;
 }
@@ -89,7 +94,9 @@ template <class T> constexpr bool operator==(const Vec4<T>& a, const Vec4<T>& b)
 
 // ---- geometric functions (left-to-right sums, no fusing) -------------------
 template <class T> constexpr T dot(const Vec2<T>& a, const Vec2<T>& b) { return a.x * b.x + a.y * b.y; }
-template <class T> constexpr T dot(const Vec3<T>& a, const Vec3<T>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+template <class T> constexpr T dot(const Vec3<T>& a, const Vec3<T>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 template <class T> constexpr T dot(const Vec4<T>& a, const Vec4<T>& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
 }
@@ -108,7 +115,9 @@ template <class V> V normalize(const V& v) {
   const auto len = length(v);
   return v / len;
 }
-template <class T> constexpr Vec3<T> reflect(const Vec3<T>& i, const Vec3<T>& n) { return i - n * (T(2) * dot(n, i)); }
+template <class T> constexpr Vec3<T> reflect(const Vec3<T>& i, const Vec3<T>& n) {
+  return i - n * (T(2) * dot(n, i));
+}
 
 template <class T> Vec2<T> vmin(const Vec2<T>& a, const Vec2<T>& b) {
   using simd::min;

@@ -9,11 +9,25 @@ namespace tessera {
 // [-1, 1] (SNorm, max(c / 127, -1) as Vulkan and OpenGL 4.2+). Missing
 // components read as 0, and w as 1 (OpenGL's default (0, 0, 0, 1)).
 enum class VertexFormat : uint8_t {
-  Float1, Float2, Float3, Float4,
-  UNorm8x4, SNorm8x4, UInt8x4,
-  UNorm16x2, UNorm16x4, SNorm16x2, SNorm16x4,
-  Int32x1, Int32x2, Int32x3, Int32x4,  // converted to float, not normalised
-  UInt32x1, UInt32x2, UInt32x3, UInt32x4,
+  Float1,
+  Float2,
+  Float3,
+  Float4,
+  UNorm8x4,
+  SNorm8x4,
+  UInt8x4,
+  UNorm16x2,
+  UNorm16x4,
+  SNorm16x2,
+  SNorm16x4,
+  Int32x1,
+  Int32x2,
+  Int32x3,
+  Int32x4,  // converted to float, not normalised
+  UInt32x1,
+  UInt32x2,
+  UInt32x3,
+  UInt32x4,
 };
 // Bytes one attribute of `format` occupies; 0 for an invalid value.
 uint32_t vertexFormatSize(VertexFormat format);
@@ -25,9 +39,9 @@ uint32_t indexTypeSize(IndexType type);
 
 // Colour target formats, stored row by row, top row first.
 enum class ColorFormat : uint8_t {
-  RGBA8_UNorm,  // 4 x 8 bit, stored as round(255 * clamp(c, 0, 1))
-  RGBA32_Float, // 4 x 32-bit float, stored as is
-  R32_Float,    // 1 x 32-bit float (g, b read as 0, a as 1)
+  RGBA8_UNorm,   // 4 x 8 bit, stored as round(255 * clamp(c, 0, 1))
+  RGBA32_Float,  // 4 x 32-bit float, stored as is
+  R32_Float,     // 1 x 32-bit float (g, b read as 0, a as 1)
 };
 uint32_t colorFormatSize(ColorFormat format);
 bool isNormalized(ColorFormat format);

@@ -24,10 +24,10 @@
 namespace tessera {
 
 struct DrawArgs {
-  uint32_t count = 0;          // vertices (non-indexed) or indices (indexed)
-  uint32_t first = 0;          // first vertex, or first index
-  bool indexed = false;        // read VertexInputs::indexBuffer
-  int32_t baseVertex = 0;      // added to each index
+  uint32_t count = 0;      // vertices (non-indexed) or indices (indexed)
+  uint32_t first = 0;      // first vertex, or first index
+  bool indexed = false;    // read VertexInputs::indexBuffer
+  int32_t baseVertex = 0;  // added to each index
   uint32_t instanceCount = 1;
   uint32_t firstInstance = 0;
 };

@@ -31,7 +31,9 @@ class Buffer {
     if (!bytes.empty()) std::memcpy(bytes.data(), data.data(), data.size_bytes());
     return Buffer(std::move(bytes));
   }
-  template <class T> static Buffer from(const std::vector<T>& data) { return fromSpan(std::span<const T>(data)); }
+  template <class T> static Buffer from(const std::vector<T>& data) {
+    return fromSpan(std::span<const T>(data));
+  }
 
   std::span<const std::byte> bytes() const { return bytes_; }
   std::span<std::byte> bytes() { return bytes_; }
@@ -78,7 +80,9 @@ class ColorTarget {
   uint32_t bytesPerPixel() const { return colorFormatSize(format_); }
   size_t rowPitch() const { return size_t(width_) * bytesPerPixel(); }
 
-  std::byte* pixel(int x, int y) { return data_.data() + size_t(y) * rowPitch() + size_t(x) * bytesPerPixel(); }
+  std::byte* pixel(int x, int y) {
+    return data_.data() + size_t(y) * rowPitch() + size_t(x) * bytesPerPixel();
+  }
   const std::byte* pixel(int x, int y) const {
     return data_.data() + size_t(y) * rowPitch() + size_t(x) * bytesPerPixel();
   }
@@ -114,7 +118,9 @@ class DepthStencilTarget {
   float depth(int x, int y) const;
   uint8_t stencil(int x, int y) const;
   uint32_t* depthRow(int y) { return depth_.data() + size_t(y) * size_t(width_); }
-  uint8_t* stencilRow(int y) { return stencil_.empty() ? nullptr : stencil_.data() + size_t(y) * size_t(width_); }
+  uint8_t* stencilRow(int y) {
+    return stencil_.empty() ? nullptr : stencil_.data() + size_t(y) * size_t(width_);
+  }
 
   void clear(float depth, uint8_t stencil = 0);
   void clearDepth(float depth);

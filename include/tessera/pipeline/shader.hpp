@@ -35,14 +35,14 @@ enum class Interpolation : uint8_t {
 template <class F> struct VertexInput {
   std::array<Vec4<F>, kMaxVertexAttributes> attributes;  // by location; unbound ones are (0, 0, 0, 1)
   simd::IntOf<F> vertexIndex;                            // index after baseVertex is added
-  simd::IntOf<F> instanceIndex;                          // from DrawArgs::firstInstance up (Vulkan InstanceIndex)
+  simd::IntOf<F> instanceIndex;  // from DrawArgs::firstInstance up (Vulkan InstanceIndex)
 };
 
 template <class F> struct VertexOutput {
   Vec4<F> position;  // clip space
   std::array<F, kMaxVaryings> varyings{};
   std::array<F, kMaxClipDistances> clipDistances{};  // read where RasterState::clipDistanceMask says
-  F pointSize = F(1.0f);                              // read when RasterState::programPointSize
+  F pointSize = F(1.0f);                             // read when RasterState::programPointSize
 };
 
 template <class F> struct FragmentInput {
@@ -66,8 +66,8 @@ template <class F> struct FragmentInput {
 
 template <class F> struct FragmentOutput {
   std::array<Vec4<F>, kMaxColorTargets> colors{};
-  F depth;                         // window depth, read when the shader declares kWritesDepth
-  simd::MaskOf<F> discarded{};     // lanes the shader killed
+  F depth;                      // window depth, read when the shader declares kWritesDepth
+  simd::MaskOf<F> discarded{};  // lanes the shader killed
   void discard(simd::MaskOf<F> where) { discarded = discarded | where; }
 };
 
@@ -112,15 +112,21 @@ template <class FS> constexpr bool writesDepthOf() {
 
 template <class VS, class FS> struct ShaderTableFor {
   static_assert(VS::kVaryingCount >= 0 && VS::kVaryingCount <= kMaxVaryings, "too many varyings");
-  static_assert(colorOutputsOf<FS>() >= 0 && colorOutputsOf<FS>() <= kMaxColorTargets, "too many colour outputs");
+  static_assert(colorOutputsOf<FS>() >= 0 && colorOutputsOf<FS>() <= kMaxColorTargets,
+                "too many colour outputs");
   static void vertex(const void* s, const VertexInput<VertexLanes>& in, VertexOutput<VertexLanes>& out) {
     (*static_cast<const VS*>(s))(in, out);
   }
-  static void fragment(const void* s, const FragmentInput<FragmentLanes>& in, FragmentOutput<FragmentLanes>& out) {
+  static void fragment(const void* s, const FragmentInput<FragmentLanes>& in,
+                       FragmentOutput<FragmentLanes>& out) {
     (*static_cast<const FS*>(s))(in, out);
   }
-  static constexpr ShaderTable kTable{&vertex,          &fragment,          VS::kVaryingCount,
-                                      interpolationOf<VS>(), colorOutputsOf<FS>(), mayDiscardOf<FS>(),
+  static constexpr ShaderTable kTable{&vertex,
+                                      &fragment,
+                                      VS::kVaryingCount,
+                                      interpolationOf<VS>(),
+                                      colorOutputsOf<FS>(),
+                                      mayDiscardOf<FS>(),
                                       writesDepthOf<FS>()};
 };
 }  // namespace detail

@@ -225,8 +225,12 @@ inline bool isNan(float a) { return a != a; }
 
 // Conversions. toInt truncates toward zero; values outside int32 are undefined
 // in C++, so callers clamp first.
-template <int N> Int<N> toInt(Float<N> a) { return Int<N>::fromVector(__builtin_convertvector(a.v, typename Int<N>::Vec)); }
-template <int N> Float<N> toFloat(Int<N> a) { return Float<N>::fromVector(__builtin_convertvector(a.v, typename Float<N>::Vec)); }
+template <int N> Int<N> toInt(Float<N> a) {
+  return Int<N>::fromVector(__builtin_convertvector(a.v, typename Int<N>::Vec));
+}
+template <int N> Float<N> toFloat(Int<N> a) {
+  return Float<N>::fromVector(__builtin_convertvector(a.v, typename Float<N>::Vec));
+}
 template <int N> Int<N> bitcastToInt(Float<N> a) {
   Int<N> r;
   std::memcpy(&r.v, &a.v, sizeof(r.v));

@@ -46,6 +46,8 @@
 
 namespace tessera {
 
+class Texture;  // texture.hpp
+
 enum class BcFormat : uint8_t {
   Bc1,  // DXT1: RGB + 1-bit alpha, 8 bytes per block
   Bc2,  // DXT3: RGB + explicit 4-bit alpha, 16 bytes per block
@@ -124,5 +126,12 @@ class CompressedImage {
   std::vector<size_t> levelOffsets_;
   std::vector<uint8_t> blocks_;
 };
+
+// A 2D Texture (texture.hpp) with every level of `image` decoded: format SRGB8_A8 when image.srgb(), else
+// RGBA8_UNorm, so the sampling functions of sample.hpp (filtering, mipmaps, addressing) apply. Block row 0
+// (the top of the image in a DDS file) becomes texture row 0, t = 0: Direct3D's convention; an OpenGL-style
+// t-up mapping sees it upside down. Throws what Texture throws (e.g. LimitExceeded above 16384 per side).
+// The texture holds 4 bytes per texel: use CompressedImage::texel() to read blocks without expanding them.
+Texture toTexture(const CompressedImage& image);
 
 }  // namespace tessera

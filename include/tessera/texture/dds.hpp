@@ -38,10 +38,10 @@
 namespace tessera {
 
 struct DdsTexture {
-  bool compressed = false;      // true: `blocks` holds the levels; false: `levels` does
-  CompressedImage blocks;       // BC1/BC2/BC3 files, kept compressed
-  std::vector<Image8> levels;   // uncompressed files, converted to RGBA8, level 0 first
-  bool srgb = false;            // a DX10 _SRGB format: the stored values are sRGB-encoded
+  bool compressed = false;     // true: `blocks` holds the levels; false: `levels` does
+  CompressedImage blocks;      // BC1/BC2/BC3 files, kept compressed
+  std::vector<Image8> levels;  // uncompressed files, converted to RGBA8, level 0 first
+  bool srgb = false;           // a DX10 _SRGB format: the stored values are sRGB-encoded
 
   int width() const { return compressed ? blocks.width(0) : levels.empty() ? 0 : levels[0].width; }
   int height() const { return compressed ? blocks.height(0) : levels.empty() ? 0 : levels[0].height; }
@@ -49,6 +49,10 @@ struct DdsTexture {
   // Level `level` as RGBA8: decoded from the blocks, or a copy of the uncompressed level.
   Image8 decodeLevel(int level) const;
 };
+
+// A 2D Texture of every level (texture.hpp): BC files through toTexture(CompressedImage), uncompressed ones
+// uploaded as RGBA8_UNorm (SRGB8_A8 for the DX10 _SRGB formats). Row 0 of the file is texture row 0.
+Texture toTexture(const DdsTexture& dds);
 
 // Reads the DDS file at `path`.
 DdsTexture readDds(const std::string& path);

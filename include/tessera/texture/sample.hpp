@@ -35,8 +35,9 @@
 //   project's reference, shared/peer) instead quantises the weights to 8-bit fixed point for RGBA8
 //   textures, which moves results by up to about 1/255 of a texel difference.
 // Addressing (table 8.20), on integer texel coordinates per axis: Repeat, MirroredRepeat, ClampToEdge,
-//   ClampToBorder (texels outside read borderColor), MirrorClampToEdge. Float coordinates are clamped
-//   to +-2^30 texels before conversion (NaN to -2^30), so no input is undefined behaviour.
+//   ClampToBorder (texels outside read borderColor), MirrorClampToEdge. Texel-space coordinates are
+//   clamped to +-2^30 (NaN to -2^30) before floor and weights, so every input gives a defined result
+//   and only NaN texels make a NaN.
 // Cube maps, section 8.13 table 8.19: the major axis is the largest |r| component (ties prefer z, then
 //   y, over x; a -0 component counts as positive), (s, t) = ((sc / |ma| + 1) / 2, (tc / |ma| + 1) / 2)
 //   on face +X (-rz, -ry), -X (rz, -ry), +Y (rx, rz), -Y (rx, -rz), +Z (rx, -ry), -Z (-rx, -ry).
@@ -255,11 +256,15 @@ Vec4<F> filterLevel(const Texture& tex, const Sampler& smp, int dims, Filter fil
   taps.layer = layer;
   taps.y0 = IntT<F>(0);
   taps.z0 = IntT<F>(0);
-  const F u = p.x * w;
+  // Texel-space coordinates, clamped to +-2^30 so that infinities and NaN (-> -2^30) give finite
+  // weights and defined texel indices; beyond 2^23 every float is an integer anyway.
+  const auto texelSpace = [](F x) { return simd::clamp(x, F(-1073741824.0f), F(1073741824.0f)); };
+  const F u = texelSpace(p.x * w);
+  const F scaled[3] = {u, texelSpace(p.y * h), texelSpace(p.z * d)};
   if (filter == Filter::Nearest) {
     taps.x0 = toIntClamped(simd::floor(u));
-    if (dims >= 2) taps.y0 = toIntClamped(simd::floor(p.y * h));
-    if (dims >= 3) taps.z0 = toIntClamped(simd::floor(p.z * d));
+    if (dims >= 2) taps.y0 = toIntClamped(simd::floor(scaled[1]));
+    if (dims >= 3) taps.z0 = toIntClamped(simd::floor(scaled[2]));
     Vec4<F> t;
     gather(tex, smp, taps, &t);
     if (ref != nullptr) t.x = compareTap(smp.compareOp, *ref, t.x);
@@ -268,7 +273,6 @@ Vec4<F> filterLevel(const Texture& tex, const Sampler& smp, int dims, Filter fil
   // Linear: i0 = floor(u - 1/2), weight frac(u - 1/2), per axis.
   F weight[3] = {F(0.0f), F(0.0f), F(0.0f)};
   IntT<F>* first[3] = {&taps.x0, &taps.y0, &taps.z0};
-  const F scaled[3] = {u, p.y * h, p.z * d};
   for (int a = 0; a < dims; ++a) {
     const F s = scaled[a] - F(0.5f);
     const F fl = simd::floor(s);

@@ -1,0 +1,661 @@
+// Sampling: filters and address modes against hand-computed texels, LOD selection, anisotropy against a
+// supersampled ground truth, cube maps, depth comparison, texelFetch, sizes, and lane-width determinism.
+#include <tessera/texture/sample.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <tessera/core/error.hpp>
+#include <tessera/texture/sampler.hpp>
+#include <tessera/texture/texture.hpp>
+
+namespace tessera {
+namespace {
+
+// A texture of R32_Float texels (every level given, level 0 first), so expected values are exact.
+Texture floatTexture(TextureDesc desc, const std::vector<std::vector<float>>& levels) {
+  desc.format = TextureFormat::R32_Float;
+  desc.levels = int(levels.size());
+  Texture t(desc);
+  for (size_t l = 0; l < levels.size(); ++l) t.upload(int(l), levels[l].data(), levels[l].size() * sizeof(float));
+  return t;
+}
+Texture float2D(int w, int h, const std::vector<float>& texels) {
+  return floatTexture({TextureType::Tex2D, TextureFormat::R32_Float, w, h}, {texels});
+}
+
+Sampler make(Filter min, Filter mag, MipFilter mip, AddressMode address = AddressMode::ClampToEdge) {
+  Sampler s;
+  s.minFilter = min;
+  s.magFilter = mag;
+  s.mipFilter = mip;
+  s.addressU = s.addressV = s.addressW = address;
+  return s;
+}
+
+float at(const Texture& t, const Sampler& s, float u, float v, float lod = 0.0f) {
+  return sampleLevel(t, s, Vec2f(u, v), lod).x;
+}
+
+template <class Fn> void expectError(Fn&& f, ErrorCode code, const std::string& needle) {
+  try {
+    f();
+    ADD_FAILURE() << "no exception; expected one naming '" << needle << "'";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), code) << e.what();
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+// ---- filters ------------------------------------------------------------------------------------------------
+
+TEST(SamplerFilter, NearestAndBilinearOn2x2) {
+  // Row t = 0: 1 2; row 1: 3 4.
+  const Texture t = float2D(2, 2, {1, 2, 3, 4});
+  const Sampler nearest = Sampler::nearest(AddressMode::ClampToEdge);
+  EXPECT_EQ(at(t, nearest, 0.25f, 0.25f), 1.0f);
+  EXPECT_EQ(at(t, nearest, 0.75f, 0.25f), 2.0f);
+  EXPECT_EQ(at(t, nearest, 0.25f, 0.75f), 3.0f);
+  EXPECT_EQ(at(t, nearest, 0.75f, 0.75f), 4.0f);
+  EXPECT_EQ(at(t, nearest, 0.5f, 0.49f), 2.0f);  // floor(u): s = 0.5 is texel 1
+  EXPECT_EQ(at(t, nearest, 1.0f, 1.0f), 4.0f);   // clamped
+  const Sampler linear = Sampler::bilinear(AddressMode::ClampToEdge);
+  EXPECT_EQ(at(t, linear, 0.5f, 0.5f), 2.5f);     // all four, equally
+  EXPECT_EQ(at(t, linear, 0.25f, 0.25f), 1.0f);   // a texel centre is that texel alone
+  EXPECT_EQ(at(t, linear, 0.375f, 0.5f), 2.25f);  // alpha 0.25: (1.25 + 3.25) / 2
+  EXPECT_EQ(at(t, linear, 0.0f, 0.0f), 1.0f);     // clamped to the corner texel
+  // Repeat wraps the taps across the edge: at (0, 0) the taps are texels 1|0 of rows 1|0.
+  EXPECT_EQ(at(t, Sampler::bilinear(AddressMode::Repeat), 0.0f, 0.0f), 2.5f);
+  EXPECT_EQ(at(t, Sampler::bilinear(AddressMode::Repeat), 1.0f, 0.25f), 1.5f);
+}
+
+TEST(SamplerFilter, OddSizes1DAnd3D) {
+  std::vector<float> nine(9);
+  for (int i = 0; i < 9; ++i) nine[size_t(i)] = float(i);
+  const Texture t3 = float2D(3, 3, nine);
+  EXPECT_EQ(at(t3, Sampler::nearest(), 0.5f, 0.5f), 4.0f);
+  EXPECT_EQ(at(t3, Sampler::bilinear(), 0.5f, 0.5f), 4.0f);                  // centre texel, weight 0
+  EXPECT_EQ(at(t3, Sampler::bilinear(AddressMode::ClampToEdge), 1.0f / 3.0f, 0.5f), 3.5f);  // u = 1: 3 | 4
+
+  const Texture line = floatTexture({TextureType::Tex1D, TextureFormat::R32_Float, 4}, {{10, 20, 30, 40}});
+  EXPECT_EQ(sampleLevel(line, Sampler::bilinear(AddressMode::ClampToEdge), 0.25f, 0.0f).x, 15.0f);
+  EXPECT_EQ(sampleLevel(line, Sampler::nearest(), 0.6f, 0.0f).x, 30.0f);
+  EXPECT_EQ(sampleLevel(line, Sampler::bilinear(AddressMode::Repeat), 0.0f, 0.0f).x, 25.0f);  // 40 | 10
+
+  const Texture cube = floatTexture({TextureType::Tex3D, TextureFormat::R32_Float, 2, 2, 2}, {{0, 1, 2, 3, 4, 5, 6, 7}});
+  EXPECT_EQ(sampleLevel(cube, Sampler::bilinear(AddressMode::ClampToEdge), Vec3f(0.5f, 0.5f, 0.5f), 0.0f).x, 3.5f);
+  EXPECT_EQ(sampleLevel(cube, Sampler::nearest(), Vec3f(0.75f, 0.25f, 0.75f), 0.0f).x, 5.0f);
+  EXPECT_EQ(sampleLevel(cube, Sampler::bilinear(AddressMode::ClampToEdge), Vec3f(0.25f, 0.25f, 0.5f), 0.0f).x, 2.0f);
+}
+
+TEST(SamplerFilter, SrgbIsDecodedBeforeFiltering) {
+  Texture t = Texture::make2D(TextureFormat::SRGB8_A8, 2, 1);
+  const uint8_t texels[8] = {0, 188, 0, 0, 255, 188, 0, 255};
+  t.upload(0, texels, 8);
+  const Vec4f c = sampleLevel(t, Sampler::bilinear(AddressMode::ClampToEdge), Vec2f(0.5f, 0.5f), 0.0f);
+  EXPECT_EQ(c.x, 0.5f);                          // the mean of linear 0 and 1, not of the codes
+  EXPECT_EQ(c.y, texel::kSrgbToLinear[188]);     // 0.5029
+  EXPECT_EQ(c.w, 0.5f);                          // alpha is linear
+}
+
+// ---- address modes -------------------------------------------------------------------------------------------
+
+TEST(SamplerAddress, EveryModeOnIntegerTexels) {
+  const Texture t = float2D(4, 1, {10, 20, 30, 40});
+  const int probes[] = {-5, -2, -1, 0, 3, 4, 5, 9};
+  struct Case {
+    AddressMode mode;
+    int expected[8];  // texel index per probe, -1 = border
+  };
+  const Case cases[] = {
+      {AddressMode::Repeat, {3, 2, 3, 0, 3, 0, 1, 1}},
+      {AddressMode::MirroredRepeat, {3, 1, 0, 0, 3, 3, 2, 1}},
+      {AddressMode::ClampToEdge, {0, 0, 0, 0, 3, 3, 3, 3}},
+      {AddressMode::ClampToBorder, {-1, -1, -1, 0, 3, -1, -1, -1}},
+      {AddressMode::MirrorClampToEdge, {3, 1, 0, 0, 3, 3, 3, 3}},
+  };
+  for (const Case& c : cases) {
+    Sampler s = Sampler::nearest(c.mode);
+    s.addressV = AddressMode::ClampToEdge;
+    s.borderColor = {99, 98, 97, 96};
+    for (int i = 0; i < 8; ++i) {
+      const float u = (float(probes[i]) + 0.5f) / 4.0f;
+      const float expected = c.expected[i] < 0 ? 99.0f : 10.0f * float(c.expected[i] + 1);
+      EXPECT_EQ(at(t, s, u, 0.5f), expected) << "mode " << int(c.mode) << " texel " << probes[i];
+    }
+  }
+}
+
+TEST(SamplerAddress, BorderColourIsFilteredIn) {
+  const Texture t = float2D(2, 2, {1, 2, 3, 4});
+  Sampler s = Sampler::bilinear(AddressMode::ClampToBorder);
+  s.borderColor = {10, 0, 0, 1};
+  EXPECT_EQ(at(t, s, 0.0f, 0.25f), 5.5f);   // (border + texel 0) / 2, row weight 0
+  EXPECT_EQ(at(t, s, 0.0f, 0.0f), 7.75f);   // (10 + 10 + 10 + 1) / 4
+  const Vec4f far = sampleLevel(t, s, Vec2f(-3.0f, 7.0f), 0.0f);
+  EXPECT_EQ(far.x, 10.0f);
+  EXPECT_EQ(far.y, 0.0f);
+  EXPECT_EQ(far.w, 1.0f);
+  // Mirrored repeat at s = 1 (u = 2): taps texel 1 and mirrored texel 1 -> 2 exactly.
+  EXPECT_EQ(at(t, Sampler::bilinear(AddressMode::MirroredRepeat), 1.0f, 0.25f), 2.0f);
+  // Huge and NaN coordinates are defined (clamped to +-2^30 texels).
+  EXPECT_EQ(at(t, Sampler::nearest(AddressMode::ClampToEdge), 1e30f, 0.25f), 2.0f);
+  EXPECT_EQ(at(t, Sampler::nearest(AddressMode::ClampToEdge), std::nanf(""), 0.25f), 1.0f);
+}
+
+// ---- level of detail -------------------------------------------------------------------------------------------
+
+// 16x16 with 5 levels; every texel of level l is l, so a lookup returns the (blended) level it used.
+Texture levelTexture() {
+  std::vector<std::vector<float>> levels;
+  for (int l = 0; l < 5; ++l) levels.emplace_back(size_t((16 >> l) * (16 >> l)), float(l));
+  return floatTexture({TextureType::Tex2D, TextureFormat::R32_Float, 16, 16}, levels);
+}
+
+float lodAt(const Texture& t, const Sampler& s, Vec2f dx, Vec2f dy = Vec2f(0.0f, 0.0f)) {
+  return sampleGrad(t, s, Vec2f(0.5f, 0.5f), dx, dy).x;
+}
+
+TEST(SamplerLod, LevelSelectedAtKnownDerivatives) {
+  const Texture t = levelTexture();
+  const Sampler nearestMip = make(Filter::Nearest, Filter::Nearest, MipFilter::Nearest);
+  const auto texels = [](float k) { return Vec2f(k / 16.0f, 0.0f); };  // k texels per pixel along s
+  EXPECT_EQ(lodAt(t, nearestMip, texels(1.0f)), 0.0f);   // lambda 0: magnification
+  EXPECT_EQ(lodAt(t, nearestMip, texels(1.4f)), 0.0f);   // 0.485: ceil(0.985) - 1 = 0
+  EXPECT_EQ(lodAt(t, nearestMip, texels(1.5f)), 1.0f);   // 0.585: level 1
+  EXPECT_EQ(lodAt(t, nearestMip, texels(2.0f)), 1.0f);
+  EXPECT_EQ(lodAt(t, nearestMip, texels(2.8f)), 1.0f);   // 1.485
+  EXPECT_EQ(lodAt(t, nearestMip, texels(2.9f)), 2.0f);   // 1.536
+  EXPECT_EQ(lodAt(t, nearestMip, texels(4.0f)), 2.0f);
+  EXPECT_EQ(lodAt(t, nearestMip, texels(1024.0f)), 4.0f);  // lambda 10, clamped to the last level
+  EXPECT_EQ(lodAt(t, nearestMip, texels(0.0f)), 0.0f);     // log2(0) = -inf: magnified
+  const Sampler linearMip = make(Filter::Nearest, Filter::Nearest, MipFilter::Linear);
+  EXPECT_NEAR(lodAt(t, linearMip, texels(3.0f)), std::log2(3.0), 2e-6);  // 1 + fract(lambda)
+  // rho is the larger length: (3, 4) texels along x is 5, (0, 8) along y is 8.
+  EXPECT_NEAR(lodAt(t, linearMip, Vec2f(3.0f / 16, 4.0f / 16)), std::log2(5.0), 2e-6);
+  EXPECT_NEAR(lodAt(t, linearMip, Vec2f(3.0f / 16, 4.0f / 16), Vec2f(0.0f, 0.5f)), 3.0f, 2e-6);
+  EXPECT_EQ(lodAt(t, linearMip, texels(4.0f)), 2.0f);  // fract 0: one level only
+  const Sampler noMip = make(Filter::Nearest, Filter::Nearest, MipFilter::None);
+  EXPECT_EQ(lodAt(t, noMip, texels(8.0f)), 0.0f);
+}
+
+TEST(SamplerLod, BiasAndClamps) {
+  const Texture t = levelTexture();
+  Sampler s = make(Filter::Nearest, Filter::Nearest, MipFilter::Nearest);
+  s.lodBias = 1.0f;
+  EXPECT_EQ(lodAt(t, s, Vec2f(2.0f / 16, 0)), 2.0f);
+  s.lodBias = -1.0f;
+  EXPECT_EQ(lodAt(t, s, Vec2f(4.0f / 16, 0)), 1.0f);
+  s.lodBias = 0.0f;
+  s.minLod = 3.0f;
+  EXPECT_EQ(lodAt(t, s, Vec2f(1.0f / 16, 0)), 3.0f);  // clamped up, then minified
+  s.minLod = -1000.0f;
+  Sampler linear = make(Filter::Nearest, Filter::Nearest, MipFilter::Linear);
+  linear.maxLod = 1.5f;
+  EXPECT_EQ(lodAt(t, linear, Vec2f(1.0f, 0)), 1.5f);
+  linear.maxLod = 1000.0f;
+  EXPECT_EQ(sampleLevel(t, linear, Vec2f(0.5f, 0.5f), 2.25f).x, 2.25f);
+  linear.lodBias = 0.5f;  // explicit LODs are biased too (Vulkan's rule)
+  EXPECT_EQ(sampleLevel(t, linear, Vec2f(0.5f, 0.5f), 2.25f).x, 2.75f);
+}
+
+TEST(SamplerLod, MagnificationMinificationSwitch) {
+  // Level 0 (0 1 / 0 1), level 1 = 7. At the centre Linear gives 0.5, Nearest gives 1.
+  const Texture t = floatTexture({TextureType::Tex2D, TextureFormat::R32_Float, 2, 2}, {{0, 1, 0, 1}, {7}});
+  // c = 0.5: magFilter Linear with minFilter Nearest and mipmaps (GL 4.6 section 8.16).
+  const Sampler a = make(Filter::Nearest, Filter::Linear, MipFilter::Nearest);
+  EXPECT_EQ(at(t, a, 0.5f, 0.5f, 0.5f), 0.5f);  // lambda <= c: magnified
+  EXPECT_EQ(at(t, a, 0.5f, 0.5f, 0.3f), 0.5f);
+  EXPECT_EQ(at(t, a, 0.5f, 0.5f, 0.6f), 7.0f);  // minified, level ceil(1.1) - 1 = 1
+  // Without mipmaps c = 0.
+  const Sampler b = make(Filter::Nearest, Filter::Linear, MipFilter::None);
+  EXPECT_EQ(at(t, b, 0.5f, 0.5f, 0.3f), 1.0f);
+  EXPECT_EQ(at(t, b, 0.5f, 0.5f, 0.0f), 0.5f);
+  const Sampler c = make(Filter::Linear, Filter::Nearest, MipFilter::Linear);
+  EXPECT_EQ(at(t, c, 0.5f, 0.5f, 0.25f), 2.125f);  // 0.5 + (7 - 0.5) * 0.25
+  EXPECT_EQ(at(t, c, 0.5f, 0.5f, 0.0f), 1.0f);     // magnified: Nearest
+  EXPECT_EQ(at(t, c, 0.5f, 0.5f, -1.0f), 1.0f);
+}
+
+TEST(SamplerLod, ImplicitFromTheFragmentQuad) {
+  const Texture t = levelTexture();
+  const Sampler s = make(Filter::Nearest, Filter::Nearest, MipFilter::Linear);
+  for (float k : {0.5f, 1.0f, 3.0f, 6.0f}) {
+    FragmentInput<Float<4>> in{};
+    const float d = k / 16.0f;
+    // Lanes (x, y) = (0, 0), (1, 0), (0, 1), (1, 1): s grows with x, t with y (image y down).
+    const Float<4> u = Float<4>::fromVector(Float<4>::Vec{0.25f, 0.25f + d, 0.25f, 0.25f + d});
+    const Float<4> v = Float<4>::fromVector(Float<4>::Vec{0.25f, 0.25f, 0.25f + d / 2, 0.25f + d / 2});
+    const Vec4<Float<4>> r = sample(t, s, Vec2<Float<4>>(u, v), in);
+    const float expected = sampleGrad(t, s, Vec2f(0.25f, 0.25f), Vec2f(d, 0.0f), Vec2f(0.0f, -d / 2)).x;
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(r.x[i], expected) << "k " << k << " lane " << i;
+    EXPECT_NEAR(expected, std::max(0.0, std::log2(double(k))), 2e-6);
+  }
+}
+
+// ---- anisotropic filtering ---------------------------------------------------------------------------------------
+
+TEST(SamplerAnisotropic, BeatsTrilinearOnAGrazingCheckerboard) {
+  // 256^2 checkerboard of 8-texel squares, Box mip chain.
+  constexpr int kSize = 256;
+  Texture tex = Texture::make2D(TextureFormat::R8_UNorm, kSize, kSize, 0);
+  std::vector<uint8_t> texels(size_t(kSize) * kSize);
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) texels[size_t(y) * kSize + size_t(x)] = (((x >> 3) ^ (y >> 3)) & 1) ? 255 : 0;
+  tex.upload(0, texels.data(), texels.size());
+  tex.generateMipmaps();
+
+  // A floor y = -1 seen from the origin looking down -z (vertical fov 60 degrees): screen (sx, sy),
+  // sy = 0 at the horizon, maps to uv = (X, Z) / 4 of the hit point, in double.
+  constexpr int kWidth = 64, kHeight = 48;
+  const double tanHalf = std::tan(30.0 * 3.14159265358979323846 / 180.0);
+  const auto uvAt = [&](double sx, double sy) {
+    const double dx = (sx / kWidth * 2.0 - 1.0) * tanHalf, dy = -(sy / kHeight) * tanHalf;
+    const double t = 1.0 / -dy;
+    return Vec2d(dx * t / 4.0, -t / 4.0);
+  };
+  const Sampler trilinear = Sampler::trilinear(AddressMode::Repeat);
+  const Sampler aniso = Sampler::trilinear(AddressMode::Repeat, 16.0f);
+  const Sampler point = Sampler::bilinear(AddressMode::Repeat);
+  double errTrilinear = 0, errAniso = 0;
+  int count = 0;
+  for (int py = 6; py < kHeight; ++py) {  // from 6 rows below the horizon (anisotropy ~ 16) down
+    for (int px = 0; px < kWidth; ++px) {
+      const double cx = px + 0.5, cy = py + 0.5;
+      // Ground truth: the pixel's square footprint, 16 x 16 bilinear samples of level 0.
+      double truth = 0;
+      for (int j = 0; j < 16; ++j) {
+        for (int i = 0; i < 16; ++i) {
+          const Vec2d p = uvAt(px + (i + 0.5) / 16.0, py + (j + 0.5) / 16.0);
+          truth += sampleLevel(tex, point, Vec2f(float(p.x), float(p.y)), 0.0f).x;
+        }
+      }
+      truth /= 256.0;
+      const Vec2d c = uvAt(cx, cy), x0 = uvAt(cx - 0.5, cy), x1 = uvAt(cx + 0.5, cy);
+      const Vec2d y0 = uvAt(cx, cy - 0.5), y1 = uvAt(cx, cy + 0.5);
+      const Vec2f uv(float(c.x), float(c.y)), dx(float(x1.x - x0.x), float(x1.y - x0.y));
+      const Vec2f dy(float(y1.x - y0.x), float(y1.y - y0.y));
+      const double a = sampleGrad(tex, trilinear, uv, dx, dy).x, b = sampleGrad(tex, aniso, uv, dx, dy).x;
+      errTrilinear += (a - truth) * (a - truth);
+      errAniso += (b - truth) * (b - truth);
+      ++count;
+    }
+  }
+  errTrilinear /= count;
+  errAniso /= count;
+  std::printf("grazing checkerboard, MSE against a 16x16-supersampled footprint (%d pixels): trilinear %.6f, "
+              "anisotropic x16 %.6f (%.2fx lower)\n",
+              count, errTrilinear, errAniso, errTrilinear / errAniso);
+  EXPECT_LT(errAniso, 0.5 * errTrilinear);
+}
+
+TEST(SamplerAnisotropic, ProbeCountAndLod) {
+  // Pmax = 8 texels, Pmin = 1: N = 8 probes at LOD log2(8 / 8) = 0 (level 0), where trilinear takes
+  // level 3. Capped at 4 probes, the LOD is log2(8 / 4) = 1.
+  const Texture t = levelTexture();
+  Sampler s = make(Filter::Nearest, Filter::Nearest, MipFilter::Linear);
+  const Vec2f dx(8.0f / 16, 0), dy(0, 1.0f / 16);
+  EXPECT_EQ(lodAt(t, s, dx, dy), 3.0f);
+  s.maxAnisotropy = 16.0f;
+  EXPECT_EQ(lodAt(t, s, dx, dy), 0.0f);
+  s.maxAnisotropy = 4.5f;  // floor: 4 probes
+  EXPECT_EQ(lodAt(t, s, dx, dy), 1.0f);
+  // The probes lie along the major axis: on a 1D-like ramp along s they average to the centre value.
+  std::vector<float> ramp(16 * 16);
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x) ramp[size_t(y * 16 + x)] = float(x);
+  const Texture r = float2D(16, 16, ramp);
+  Sampler lin = make(Filter::Linear, Filter::Linear, MipFilter::None, AddressMode::ClampToEdge);
+  lin.maxAnisotropy = 4.0f;
+  // N = 4 probes at s = 0.5 + 0.25 * (i / 5 - 0.5): texel u - 0.5 = 7.5 + 4 (i / 5 - 0.5), mean 7.5.
+  EXPECT_NEAR(sampleGrad(r, lin, Vec2f(0.5f, 0.5f), Vec2f(0.25f, 0), Vec2f(0, 1.0f / 16)).x, 7.5f, 1e-5);
+}
+
+// ---- cube maps -------------------------------------------------------------------------------------------------
+
+// 2x2 faces, texel value = 10 * face + (2 * row + column).
+Texture faceTexture() {
+  std::vector<float> all;
+  for (int f = 0; f < 6; ++f)
+    for (int i = 0; i < 4; ++i) all.push_back(float(10 * f + i));
+  return floatTexture({TextureType::Cube, TextureFormat::R32_Float, 2, 2}, {all});
+}
+
+TEST(SamplerCube, FaceSelectionAndFaceCoordinates) {
+  const Texture t = faceTexture();
+  const Sampler s = Sampler::nearest(AddressMode::Repeat);
+  const auto at3 = [&](float x, float y, float z) { return sampleLevel(t, s, Vec3f(x, y, z), 0.0f).x; };
+  // OpenGL 4.6 table 8.19 by hand: (s, t) = ((sc / |ma| + 1) / 2, (tc / |ma| + 1) / 2).
+  EXPECT_EQ(at3(1, 0.5f, 0.5f), 0.0f);     // +X: sc = -rz, tc = -ry -> (0.25, 0.25)
+  EXPECT_EQ(at3(1, -0.5f, -0.5f), 3.0f);   // (0.75, 0.75)
+  EXPECT_EQ(at3(1, 0.5f, -0.5f), 1.0f);    // (0.75, 0.25)
+  EXPECT_EQ(at3(2, 1, 1), 0.0f);           // only the direction matters
+  EXPECT_EQ(at3(-1, 0.5f, 0.5f), 11.0f);   // -X: sc = rz, tc = -ry -> (0.75, 0.25)
+  EXPECT_EQ(at3(0.5f, 1, 0.5f), 23.0f);    // +Y: sc = rx, tc = rz -> (0.75, 0.75)
+  EXPECT_EQ(at3(0.5f, -1, 0.5f), 31.0f);   // -Y: sc = rx, tc = -rz -> (0.75, 0.25)
+  EXPECT_EQ(at3(0.5f, 0.5f, 1), 41.0f);    // +Z: sc = rx, tc = -ry -> (0.75, 0.25)
+  EXPECT_EQ(at3(0.5f, 0.5f, -1), 50.0f);   // -Z: sc = -rx, tc = -ry -> (0.25, 0.25)
+  EXPECT_EQ(at3(-0.5f, -0.5f, -1), 53.0f);
+  // Ties prefer z, then y: (1, 1, 1) is +Z at (1, 0); (1, 1, 0) is +Y at (1, 0.5); (-1, 0, 1) is +Z.
+  EXPECT_EQ(at3(1, 1, 1), 41.0f);
+  EXPECT_EQ(at3(1, 1, 0), 23.0f);
+  EXPECT_EQ(at3(-1, 0, 1), 42.0f);
+  // The zero direction is defined: +Z (ties), -0 counting as positive, and s = t = NaN clamp to texel 0.
+  EXPECT_EQ(at3(0, 0, 0), 40.0f);
+  EXPECT_EQ(at3(0, 0, -0.0f), 40.0f);
+}
+
+TEST(SamplerCube, EdgesClampPerFace) {
+  const Texture t = faceTexture();
+  // Near the +X face's s = 0 edge, a Repeat sampler would wrap to column 1; faces clamp to edge.
+  const float v = sampleLevel(t, Sampler::bilinear(AddressMode::Repeat), Vec3f(1, 0, 0.999f), 0.0f).x;
+  EXPECT_EQ(v, 1.0f);  // column 0 only: (0 + 2) / 2 across the rows at t = 0.5
+  const float corner = sampleLevel(t, Sampler::bilinear(AddressMode::Repeat), Vec3f(1, 0.999f, 0.999f), 0.0f).x;
+  EXPECT_EQ(corner, 0.0f);  // the corner texel alone
+}
+
+TEST(SamplerCube, LodFromDirectionDerivatives) {
+  std::vector<std::vector<float>> levels;
+  for (int l = 0; l < 5; ++l) levels.emplace_back(size_t(6 * (16 >> l) * (16 >> l)), float(l));
+  const Texture t = floatTexture({TextureType::Cube, TextureFormat::R32_Float, 16, 16}, levels);
+  const Sampler s = make(Filter::Nearest, Filter::Nearest, MipFilter::Linear);
+  // On +X, ds/drz = -1 / (2 |rx|): drz = 0.5 is 0.25 of the face, 4 texels -> lambda 2.
+  EXPECT_NEAR(sampleGrad(t, s, Vec3f(1, 0, 0), Vec3f(0, 0, 0.5f), Vec3f(0, 0, 0)).x, 2.0f, 1e-6);
+  EXPECT_NEAR(sampleGrad(t, s, Vec3f(2, 0, 0), Vec3f(0, 0, 1.0f), Vec3f(0, 0, 0)).x, 2.0f, 1e-6);
+  // Moving along the major axis changes nothing at the face centre (sc = 0).
+  EXPECT_EQ(sampleGrad(t, s, Vec3f(1, 0, 0), Vec3f(0.5f, 0, 0), Vec3f(0, 0, 0)).x, 0.0f);
+  // On -Y, drx = 0.125 is 1 texel: lambda 0; dr = (0, 0, 1) is 8 texels: lambda 3.
+  EXPECT_NEAR(sampleGrad(t, s, Vec3f(0, -1, 0), Vec3f(0, 0, 1), Vec3f(0.125f, 0, 0)).x, 3.0f, 1e-6);
+}
+
+// ---- depth comparison ----------------------------------------------------------------------------------------------
+
+Sampler compareSampler(Filter filter, CompareOp op) {
+  Sampler s = make(filter, filter, MipFilter::None);
+  s.compareEnable = true;
+  s.compareOp = op;
+  return s;
+}
+
+TEST(SamplerCompare, PerTapResultsFilteredAsPcf) {
+  Texture t = Texture::make2D(TextureFormat::D32_Float, 2, 2);
+  const float depths[4] = {0.2f, 0.4f, 0.6f, 0.8f};
+  t.upload(0, depths, sizeof depths);
+  const Sampler nearest = compareSampler(Filter::Nearest, CompareOp::LessOrEqual);
+  EXPECT_EQ(sampleCompareLevel(t, nearest, Vec2f(0.25f, 0.25f), 0.5f, 0.0f), 0.0f);  // 0.5 <= 0.2 fails
+  EXPECT_EQ(sampleCompareLevel(t, nearest, Vec2f(0.75f, 0.75f), 0.5f, 0.0f), 1.0f);
+  const Sampler pcf = compareSampler(Filter::Linear, CompareOp::LessOrEqual);
+  EXPECT_EQ(sampleCompareLevel(t, pcf, Vec2f(0.5f, 0.5f), 0.5f, 0.0f), 0.5f);   // 0 0 / 1 1
+  EXPECT_EQ(sampleCompareLevel(t, pcf, Vec2f(0.5f, 0.5f), 0.3f, 0.0f), 0.75f);  // 0 1 / 1 1
+  EXPECT_EQ(sampleCompareLevel(t, pcf, Vec2f(0.5f, 0.5f), 0.4f, 0.0f), 0.75f);  // 0.4 <= 0.4 holds
+  EXPECT_EQ(sampleCompareLevel(t, compareSampler(Filter::Linear, CompareOp::Greater), Vec2f(0.5f, 0.5f), 0.5f,
+                               0.0f),
+            0.5f);
+  EXPECT_EQ(sampleCompareLevel(t, compareSampler(Filter::Linear, CompareOp::Always), Vec2f(0.3f, 0.9f), 0.5f,
+                               0.0f),
+            1.0f);
+  EXPECT_EQ(sampleCompareLevel(t, compareSampler(Filter::Linear, CompareOp::Never), Vec2f(0.3f, 0.9f), 0.5f,
+                               0.0f),
+            0.0f);
+  EXPECT_EQ(sampleCompareGrad(t, pcf, Vec2f(0.5f, 0.5f), 0.3f, Vec2f(0.01f, 0), Vec2f(0, 0.01f)), 0.75f);
+  // Plain sampling of a depth texture reads (d, 0, 0, 1).
+  const Vec4f d = sampleLevel(t, Sampler::nearest(), Vec2f(0.75f, 0.25f), 0.0f);
+  EXPECT_EQ(d.x, 0.4f);
+  EXPECT_EQ(d.y, 0.0f);
+  EXPECT_EQ(d.w, 1.0f);
+}
+
+TEST(SamplerCompare, FixedPointClampsTheReference) {
+  Texture d16 = Texture::make2D(TextureFormat::D16_UNorm, 1, 1);
+  d16.setTexel(0, 0, 0, 0, Vec4f(1.0f));
+  Texture d32 = Texture::make2D(TextureFormat::D32_Float, 1, 1);
+  d32.setTexel(0, 0, 0, 0, Vec4f(1.0f));
+  const Sampler s = compareSampler(Filter::Nearest, CompareOp::LessOrEqual);
+  EXPECT_EQ(sampleCompareLevel(d16, s, Vec2f(0.5f, 0.5f), 1.5f, 0.0f), 1.0f);  // ref clamped to 1
+  EXPECT_EQ(sampleCompareLevel(d32, s, Vec2f(0.5f, 0.5f), 1.5f, 0.0f), 0.0f);  // float depth: not clamped
+  Texture d24 = Texture::makeCube(TextureFormat::D24_UNorm, 1);
+  for (int f = 0; f < 6; ++f) d24.setTexel(0, 0, 0, f, Vec4f(0.1f * float(f)));
+  EXPECT_EQ(sampleCompareLevel(d24, s, Vec3f(0, -1, 0), 0.25f, 0.0f), 1.0f);  // face 3: 0.3
+  EXPECT_EQ(sampleCompareLevel(d24, s, Vec3f(0, 1, 0), 0.25f, 0.0f), 0.0f);   // face 2: 0.2
+}
+
+TEST(SamplerCompare, Errors) {
+  const Texture colour = float2D(1, 1, {0.5f});
+  expectError([&] { sampleCompareLevel(colour, compareSampler(Filter::Nearest, CompareOp::Less), Vec2f(0, 0), 0.5f, 0.0f); },
+              ErrorCode::InvalidArgument, "not a depth format");
+  Texture depth = Texture::make2D(TextureFormat::D32_Float, 1, 1);
+  expectError([&] { sampleCompareLevel(depth, Sampler::nearest(), Vec2f(0, 0), 0.5f, 0.0f); },
+              ErrorCode::InvalidArgument, "compareEnable");
+}
+
+// ---- texelFetch, sizes, validation -------------------------------------------------------------------------------
+
+TEST(SamplerFetch, InRangeTexelsElseZero) {
+  Texture t = Texture::make2D(TextureFormat::RGBA8_UNorm, 3, 2, 2);
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 3; ++x) t.setTexel(0, x, y, 0, Vec4f(float(x) / 255.0f, float(y) / 255.0f, 1.0f, 1.0f));
+  t.setTexel(1, 0, 0, 0, Vec4f(0.2f, 0.4f, 0.6f, 0.8f));
+  const Vec4f a = texelFetch(t, Vec2<int>(2, 1), 0);
+  EXPECT_EQ(a.x, 2 / 255.0f);
+  EXPECT_EQ(a.y, 1 / 255.0f);
+  EXPECT_EQ(a.z, 1.0f);
+  EXPECT_EQ(texelFetch(t, Vec2<int>(0, 0), 1).x, 51 / 255.0f);
+  for (const Vec2<int> bad : {Vec2<int>(3, 0), Vec2<int>(-1, 0), Vec2<int>(0, 2), Vec2<int>(1, 0)}) {
+    const int level = bad == Vec2<int>(1, 0) ? 1 : 0;  // (1, 0) is outside the 1x1 level 1
+    const Vec4f z = texelFetch(t, bad, level);
+    EXPECT_EQ(z.x, 0.0f);
+    EXPECT_EQ(z.w, 0.0f);
+  }
+  EXPECT_EQ(texelFetch(t, Vec2<int>(0, 0), 2).w, 0.0f);   // no level 2
+  EXPECT_EQ(texelFetch(t, Vec2<int>(0, 0), -1).w, 0.0f);
+  // Lanes: each lane checked on its own.
+  const Int<4> x = Int<4>::fromVector(Int<4>::Vec{0, 3, -1, 2});
+  const Int<4> y = Int<4>::fromVector(Int<4>::Vec{0, 0, 0, 1});
+  const Vec4<Float<4>> lanes = texelFetch(t, Vec2<Int<4>>(x, y), Int<4>(0));
+  EXPECT_EQ(lanes.w[0], 1.0f);
+  EXPECT_EQ(lanes.w[1], 0.0f);
+  EXPECT_EQ(lanes.w[2], 0.0f);
+  EXPECT_EQ(lanes.x[3], 2 / 255.0f);
+  // 1D, 3D and cube forms.
+  const Texture line = floatTexture({TextureType::Tex1D, TextureFormat::R32_Float, 4}, {{10, 20, 30, 40}});
+  EXPECT_EQ(texelFetch(line, 2, 0).x, 30.0f);
+  EXPECT_EQ(texelFetch(line, 4, 0).x, 0.0f);
+  const Texture cube = faceTexture();
+  EXPECT_EQ(texelFetch(cube, Vec3<int>(1, 0, 4), 0).x, 41.0f);
+  EXPECT_EQ(texelFetch(cube, Vec3<int>(1, 0, 6), 0).x, 0.0f);
+  expectError([&] { texelFetch(t, 1, 0); }, ErrorCode::InvalidArgument, "2 coordinates");
+}
+
+TEST(SamplerFetch, TextureSizes) {
+  const Texture a = Texture::make2D(TextureFormat::R8_UNorm, 5, 3, 0);
+  EXPECT_EQ(textureSize(a, 0), Vec3<int>(5, 3, 1));
+  EXPECT_EQ(textureSize(a, 1), Vec3<int>(2, 1, 1));
+  EXPECT_EQ(textureSize(a, 2), Vec3<int>(1, 1, 1));
+  EXPECT_THROW(textureSize(a, 3), Error);
+  EXPECT_EQ(textureSize(Texture::make3D(TextureFormat::R8_UNorm, 8, 4, 2, 0), 1), Vec3<int>(4, 2, 1));
+  EXPECT_EQ(textureSize(Texture::make2DArray(TextureFormat::R8_UNorm, 4, 4, 3, 0), 2), Vec3<int>(1, 1, 3));
+  EXPECT_EQ(textureSize(Texture::makeCube(TextureFormat::R8_UNorm, 8, 2), 1), Vec3<int>(4, 4, 6));
+  EXPECT_EQ(textureSize(Texture::make1D(TextureFormat::R8_UNorm, 7, 0), 2), Vec3<int>(1, 1, 1));
+}
+
+TEST(SamplerValidate, BadFieldsAreNamed) {
+  const Texture t = float2D(1, 1, {1});
+  const auto bad = [&](auto edit, const char* field) {
+    Sampler s;
+    edit(s);
+    expectError([&] { s.validate(); }, ErrorCode::InvalidArgument, field);
+    expectError([&] { sampleLevel(t, s, Vec2f(0, 0), 0.0f); }, ErrorCode::InvalidArgument, field);
+  };
+  bad([](Sampler& s) { s.maxAnisotropy = 0.5f; }, "maxAnisotropy");
+  bad([](Sampler& s) { s.maxAnisotropy = 17.0f; }, "maxAnisotropy");
+  bad([](Sampler& s) { s.maxAnisotropy = std::nanf(""); }, "maxAnisotropy");
+  bad([](Sampler& s) { s.lodBias = 20.0f; }, "lodBias");
+  bad([](Sampler& s) { s.minLod = 2.0f, s.maxLod = 1.0f; }, "minLod");
+  bad([](Sampler& s) { s.maxLod = std::nanf(""); }, "maxLod");
+  bad([](Sampler& s) { s.minFilter = Filter(5); }, "minFilter");
+  bad([](Sampler& s) { s.mipFilter = MipFilter(5); }, "mipFilter");
+  bad([](Sampler& s) { s.addressW = AddressMode(9); }, "addressW");
+  bad([](Sampler& s) { s.compareOp = CompareOp(12); }, "compareOp");
+  // Coordinates that do not fit the texture type.
+  expectError([&] { sampleLevel(t, Sampler(), Vec3f(0, 0, 0), 0.0f); }, ErrorCode::InvalidArgument,
+              "takes 2 coordinates");
+  expectError([&] { sampleLevel(faceTexture(), Sampler(), Vec2f(0, 0), 0.0f); }, ErrorCode::InvalidArgument,
+              "cube texture takes 3");
+}
+
+// ---- lane-width determinism ----------------------------------------------------------------------------------------
+
+constexpr int kInputs = 8;
+constexpr int kCount = 256;
+
+// Random inputs with special values mixed in: coordinates, derivatives scaled over 2^-12 .. 2^3, LODs, refs.
+std::array<std::vector<float>, kInputs> makeInputs() {
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<float> coord(-3.0f, 3.0f), unit(-0.5f, 0.5f), lod(-2.0f, 12.0f), ref(0.0f, 1.0f);
+  std::uniform_int_distribution<int> scale(-12, 3);
+  std::array<std::vector<float>, kInputs> in;
+  for (int i = 0; i < kCount; ++i) {
+    in[0].push_back(coord(rng));
+    in[1].push_back(coord(rng));
+    in[2].push_back(coord(rng));
+    for (int k = 3; k < 6; ++k) in[size_t(k)].push_back(std::ldexp(unit(rng), scale(rng)));
+    in[6].push_back(lod(rng));
+    in[7].push_back(ref(rng));
+  }
+  const float specials[] = {0.0f, -0.0f, 1.0f, -1.0f, 1e20f, -1e30f, std::nanf(""), INFINITY, 0.5f, 1e-30f};
+  for (int i = 0; i < 10; ++i) {
+    for (int k = 0; k < kInputs; ++k) in[size_t(k)][size_t(17 * i + k) % kCount] = specials[(i + k) % 10];
+  }
+  return in;
+}
+
+template <class F> F loadLanes(const std::vector<float>& v, int at) {
+  if constexpr (std::is_same_v<F, float>) {
+    return v[size_t(at)];
+  } else {
+    return F::load(&v[size_t(at)]);
+  }
+}
+
+// Runs fn over all inputs in chunks of F's width; the bits of the 4 result channels per input.
+template <class F, class Fn> std::vector<uint32_t> runAt(const std::array<std::vector<float>, kInputs>& in, Fn fn) {
+  constexpr int kWidth = simd::LaneTraits<F>::kLanes;
+  std::vector<uint32_t> bits;
+  for (int at = 0; at < kCount; at += kWidth) {
+    std::array<F, kInputs> a;
+    for (int k = 0; k < kInputs; ++k) a[size_t(k)] = loadLanes<F>(in[size_t(k)], at);
+    const Vec4<F> r = fn(a);
+    for (int lane = 0; lane < kWidth; ++lane) {
+      for (int c = 0; c < 4; ++c) {
+        const float v = detail::tex::get(r[c], lane);
+        uint32_t u;
+        std::memcpy(&u, &v, 4);
+        bits.push_back(u);
+      }
+    }
+  }
+  return bits;
+}
+
+template <class Fn> void expectSameBitsAtEveryWidth(const char* what, Fn fn, bool withFloat = true) {
+  const auto in = makeInputs();
+  const std::vector<uint32_t> reference = runAt<Float<4>>(in, fn);
+  if (withFloat) {
+    EXPECT_EQ(runAt<float>(in, fn), reference) << what << ": float";
+  }
+  EXPECT_EQ(runAt<Float<1>>(in, fn), reference) << what << ": Float<1>";
+  EXPECT_EQ(runAt<Float<8>>(in, fn), reference) << what << ": Float<8>";
+  EXPECT_EQ(runAt<Float<16>>(in, fn), reference) << what << ": Float<16>";
+}
+
+Texture noiseTexture(TextureDesc desc) {
+  Texture t(desc);
+  std::mt19937 rng(99);
+  for (int l = 0; l < t.levels(); ++l) {
+    std::span<uint8_t> bytes = t.levelData(l);
+    for (auto& b : bytes) b = uint8_t(rng());
+  }
+  if (desc.format == TextureFormat::RGBA16_Float) {  // keep the halves finite-ish: clear the exponent's top bit
+    for (int l = 0; l < t.levels(); ++l) {
+      std::span<uint8_t> bytes = t.levelData(l);
+      for (size_t i = 1; i < bytes.size(); i += 2) bytes[i] &= 0xbf;
+    }
+  }
+  return t;
+}
+
+TEST(SamplerDeterminism, SameBitsAtEveryLaneWidth) {
+  const Texture rgba = [] {
+    Texture t = noiseTexture({TextureType::Tex2D, TextureFormat::RGBA8_UNorm, 64, 32, 1, 1, 0});
+    t.generateMipmaps();
+    return t;
+  }();
+  const Texture srgb = noiseTexture({TextureType::Tex2D, TextureFormat::SRGB8_A8, 17, 9, 1, 1, 0});
+  const Texture volume = noiseTexture({TextureType::Tex3D, TextureFormat::RGBA8_UNorm, 8, 4, 4, 1, 0});
+  const Texture cube = noiseTexture({TextureType::Cube, TextureFormat::RGBA16_Float, 8, 8, 1, 1, 0});
+  const Texture array = noiseTexture({TextureType::Tex2DArray, TextureFormat::RG8_UNorm, 8, 8, 1, 5, 0});
+  const Texture depth = noiseTexture({TextureType::Tex2D, TextureFormat::D24_UNorm, 16, 16, 1, 1, 0});
+
+  Sampler trilinear = Sampler::trilinear(AddressMode::Repeat);
+  Sampler aniso = Sampler::trilinear(AddressMode::MirroredRepeat, 16.0f);
+  aniso.lodBias = 0.3f;
+  Sampler border = make(Filter::Nearest, Filter::Linear, MipFilter::Nearest, AddressMode::ClampToBorder);
+  border.borderColor = {0.25f, 0.5f, 0.75f, 1.0f};
+  border.minLod = 0.5f;
+  border.maxLod = 3.5f;
+  Sampler mirrorOnce = make(Filter::Linear, Filter::Nearest, MipFilter::Linear, AddressMode::MirrorClampToEdge);
+  mirrorOnce.maxAnisotropy = 3.0f;
+  Sampler pcf = compareSampler(Filter::Linear, CompareOp::LessOrEqual);
+  pcf.mipFilter = MipFilter::Linear;
+
+  expectSameBitsAtEveryWidth("2D trilinear", [&]<class F>(const std::array<F, kInputs>& a) {
+    return sampleGrad(rgba, trilinear, Vec2<F>(a[0], a[1]), Vec2<F>(a[3], a[4]), Vec2<F>(a[5], a[2] * F(0.01f)));
+  });
+  expectSameBitsAtEveryWidth("2D anisotropic", [&]<class F>(const std::array<F, kInputs>& a) {
+    return sampleGrad(rgba, aniso, Vec2<F>(a[0], a[1]), Vec2<F>(a[3], a[4]), Vec2<F>(a[5], a[4] * F(0.1f)));
+  });
+  expectSameBitsAtEveryWidth("2D border, explicit LOD", [&]<class F>(const std::array<F, kInputs>& a) {
+    return sampleLevel(rgba, border, Vec2<F>(a[0], a[1]), a[6] * F(0.3f));
+  });
+  expectSameBitsAtEveryWidth("sRGB mirror-clamp", [&]<class F>(const std::array<F, kInputs>& a) {
+    return sampleGrad(srgb, mirrorOnce, Vec2<F>(a[0], a[1]), Vec2<F>(a[3], a[4]), Vec2<F>(a[5], a[3]));
+  });
+  expectSameBitsAtEveryWidth("3D", [&]<class F>(const std::array<F, kInputs>& a) {
+    return sampleGrad(volume, trilinear, Vec3<F>(a[0], a[1], a[2]), Vec3<F>(a[3], a[4], a[5]),
+                      Vec3<F>(a[5], a[3], a[4]));
+  });
+  expectSameBitsAtEveryWidth("cube", [&]<class F>(const std::array<F, kInputs>& a) {
+    return sampleGrad(cube, aniso, Vec3<F>(a[0], a[1], a[2]), Vec3<F>(a[3], a[4], a[5]), Vec3<F>(a[4], a[5], a[3]));
+  });
+  expectSameBitsAtEveryWidth("2D array", [&]<class F>(const std::array<F, kInputs>& a) {
+    return sampleLevel(array, trilinear, Vec3<F>(a[0], a[1], a[2] * F(2.0f)), a[6]);
+  });
+  expectSameBitsAtEveryWidth("depth comparison", [&]<class F>(const std::array<F, kInputs>& a) {
+    const F r = sampleCompareGrad(depth, pcf, Vec2<F>(a[0], a[1]), a[7], Vec2<F>(a[3], a[4]), Vec2<F>(a[5], a[3]));
+    return Vec4<F>(r, r, r, r);
+  });
+  // Implicit LOD needs whole quads: Float<4>, Float<8>, Float<16> (not float, not Float<1>).
+  const auto in = makeInputs();
+  const auto implicit = [&]<class F>(const std::array<F, kInputs>& a) {
+    if constexpr (simd::LaneTraits<F>::kLanes % 4 != 0) {
+      return Vec4<F>(F(0.0f));
+    } else {
+      FragmentInput<F> fragment{};
+      return sample(rgba, aniso, Vec2<F>(a[0] * F(0.01f), a[1] * F(0.05f)), fragment);
+    }
+  };
+  const auto reference = runAt<Float<4>>(in, implicit);
+  EXPECT_EQ(runAt<Float<8>>(in, implicit), reference);
+  EXPECT_EQ(runAt<Float<16>>(in, implicit), reference);
+}
+
+}  // namespace
+}  // namespace tessera
