@@ -101,7 +101,8 @@ TEST(CliBench, OutWritesTheLastFrame) {
 
 TEST(CliBench, UnknownOrMissingWorkloadsExit2) {
   EXPECT_EQ(run("bench W9 2>/dev/null").exitCode, 2);
-  EXPECT_EQ(run("bench W3 --frames 1 2>/dev/null").exitCode, 2);
+  // W5 (shadow map + 4x MSAA) is not implemented yet; W3 is (its run is checked below).
+  EXPECT_EQ(run("bench W3 --frames 1 --warmup 0 --size 64x36 2>/dev/null").exitCode, 0);
   EXPECT_EQ(run("bench W5 --frames 1 2>/dev/null").exitCode, 2);
   // A bad name anywhere in the list stops the run before anything is timed, so nothing is printed.
   const RunResult mixed = run("bench W1 W9 --frames 1 --size 8x8 --json 2>/dev/null");

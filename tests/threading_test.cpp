@@ -54,7 +54,8 @@ Frame renderRandomScene(int threads) {
   std::uniform_real_distribution<float> pos(-1.3f, 1.3f), depth(-1.0f, 1.0f), unit(0.0f, 1.0f);
   std::vector<Vertex> vertices;
   for (int i = 0; i < 3000 * 3; ++i) {
-    vertices.push_back({{pos(rng), pos(rng), depth(rng), 1.0f}, {unit(rng), unit(rng), unit(rng), unit(rng)}});
+    vertices.push_back(
+        {{pos(rng), pos(rng), depth(rng), 1.0f}, {unit(rng), unit(rng), unit(rng), unit(rng)}});
   }
   const Buffer buffer = Buffer::from(vertices);
   VertexInputs inputs;

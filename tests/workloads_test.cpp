@@ -1,6 +1,7 @@
 // The benchmark workloads against the llvmpipe reference images (tests/data/peer/, copied from
 // shared/peer/reference/): W1 and W2 must match every pixel, W3 and W4 within PSNR 40 dB plus W3's
-// tolerance and horizon band and W4's centre-pixel check of WORKLOADS.md. One full-size frame per workload: the reference path takes seconds for W4.
+// tolerance and horizon band and W4's centre-pixel check of WORKLOADS.md. One full-size frame per workload:
+// the reference path takes seconds for W4.
 #include "bench/workloads.hpp"
 
 #include <cmath>
@@ -161,7 +162,8 @@ TEST(Workloads, W3TextureAndMipChain) {
       for (int x = 0; x < d; x += 5) {
         for (int c = 0; c < 4; ++c) {
           const auto at = [&](int i, int j) { return int(a[(size_t(j) * s + size_t(i)) * 4 + c]); };
-          const int sum = at(2 * x, 2 * y) + at(2 * x + 1, 2 * y) + at(2 * x, 2 * y + 1) + at(2 * x + 1, 2 * y + 1);
+          const int sum =
+              at(2 * x, 2 * y) + at(2 * x + 1, 2 * y) + at(2 * x, 2 * y + 1) + at(2 * x + 1, 2 * y + 1);
           ASSERT_EQ(int(b[(size_t(y) * d + size_t(x)) * 4 + c]), sum >> 2) << level << " " << x << " " << y;
         }
       }

@@ -380,7 +380,7 @@ Texture makeW3Texture() {
       p[3] = 255;
     }
   }
-  texture.upload(0, texels.data(), texels.size());  // row y = 0 is the t = 0 row
+  texture.upload(0, texels.data(), texels.size());        // row y = 0 is the t = 0 row
   texture.generateMipmaps(MipmapFilter::TruncatingBox8);  // (a + b + c + d) >> 2 per channel
   return texture;
 }

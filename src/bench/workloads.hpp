@@ -83,8 +83,8 @@ class Workload {
 // The workloads implemented here, in order ("W1", "W2", "W3", "W4").
 std::vector<std::string> workloadIds();
 
-// Makes workload `id` ("W1", "W2", "W3" or "W4"); nullptr for any other name. Throws tessera::Error for a size
-// the targets refuse, or a sphere with fewer than 1 stack or slice.
+// Makes workload `id` ("W1", "W2", "W3" or "W4"); nullptr for any other name. Throws tessera::Error for a
+// size the targets refuse, or a sphere with fewer than 1 stack or slice.
 std::unique_ptr<Workload> makeWorkload(std::string_view id, const WorkloadOptions& options = {});
 
 std::unique_ptr<Workload> makeOverdrawOpaque(int width = kDefaultWidth, int height = kDefaultHeight);

@@ -14,6 +14,10 @@
 #include <tessera/pipeline/renderer.hpp>
 #include <tessera/pipeline/shader.hpp>
 #include <tessera/pipeline/state.hpp>
+#include <tessera/texture/combiners.hpp>
+#include <tessera/texture/sample.hpp>
+#include <tessera/texture/sampler.hpp>
+#include <tessera/texture/texture.hpp>
 
 #include "demo/meshes.hpp"
 
@@ -36,7 +40,126 @@ constexpr double kFar = 250.0;
 constexpr float kSlabHalfSize = 100.0f;  // far beyond the fog, so its edge never shows
 constexpr float kSlabThickness = 0.5f;
 
-enum class Pattern : int { Plain, Checker, Emissive };
+// Tiled: the slab, its top textured with the mip-mapped tile texture (world-space uv), its back faces
+// hatched. LightMapped: diffuse light from a baked light map times a base texture, no dynamic lights.
+enum class Pattern : int { Plain, Tiled, LightMapped, Emissive };
+
+constexpr float kFloorTextureMetres = 2.0f;  // the tile texture covers 2 x 2 m: 2 x 2 tiles of 1 m
+
+// ---- textures, built once in code --------------------------------------------------------------------
+
+// A 32-bit integer hash (Chris Wellons' lowbias32) of a texel position and a seed, in [0, 1).
+float hash01(uint32_t x, uint32_t y, uint32_t seed) {
+  uint32_t h = x * 0x8da6b343u ^ y * 0xd8163841u ^ seed * 0xcb1ab31fu;
+  h ^= h >> 16;
+  h *= 0x7feb352du;
+  h ^= h >> 15;
+  h *= 0x846ca68bu;
+  h ^= h >> 16;
+  return float(h >> 8) * (1.0f / 16777216.0f);
+}
+
+// Smooth value noise over cells of `cell` texels, wrapping every `period` cells (so it tiles).
+float valueNoise(int x, int y, int cell, int period, uint32_t seed) {
+  const int cx = x / cell, cy = y / cell;
+  const float fx = float(x % cell) / float(cell), fy = float(y % cell) / float(cell);
+  const auto at = [&](int i, int j) { return hash01(uint32_t(i % period), uint32_t(j % period), seed); };
+  const float sx = fx * fx * (3.0f - 2.0f * fx), sy = fy * fy * (3.0f - 2.0f * fy);
+  const float top = at(cx, cy) + (at(cx + 1, cy) - at(cx, cy)) * sx;
+  const float bottom = at(cx, cy + 1) + (at(cx + 1, cy + 1) - at(cx, cy + 1)) * sx;
+  return top + (bottom - top) * sy;
+}
+
+float smoothStep(float e0, float e1, float x) {
+  const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
+
+// The floor: 256 x 256 sRGB texels, 2 x 2 stone tiles (light and dark, as the old checker) with grout
+// lines, a mottled surface and per-texel grain; the full mip chain, box-filtered in linear light.
+Texture makeFloorTexture() {
+  constexpr int kSize = 256, kTile = kSize / 2, kGrout = 3;
+  Texture tex = Texture::make2D(TextureFormat::SRGB8_A8, kSize, kSize, 0);
+  const Vec3f light{0.46f, 0.44f, 0.41f}, dark{0.15f, 0.15f, 0.16f}, grout{0.30f, 0.29f, 0.27f};
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      const int lx = x % kTile, ly = y % kTile;
+      const bool isDark = ((x / kTile) + (y / kTile)) % 2 == 1;
+      const bool isGrout = lx < kGrout || ly < kGrout || lx >= kTile - kGrout || ly >= kTile - kGrout;
+      const float mottle =
+          valueNoise(x, y, 16, kSize / 16, 1u) * 0.6f + valueNoise(x, y, 4, kSize / 4, 2u) * 0.4f;
+      const float grain = hash01(uint32_t(x), uint32_t(y), 3u) - 0.5f;
+      const float shade = 0.84f + 0.30f * mottle + 0.10f * grain;
+      const Vec3f c = (isGrout ? grout : (isDark ? dark : light)) * shade;
+      tex.setTexel(0, x, y, 0, {c.x, c.y, c.z, 1.0f});
+    }
+  }
+  tex.generateMipmaps();
+  return tex;
+}
+
+// Bricks for the light-mapped wall: 128 x 128 sRGB texels, 4 courses of 2 bricks (64 x 32 texels),
+// every other course offset by half a brick, each brick its own shade, light mortar between.
+Texture makeBrickTexture() {
+  constexpr int kSize = 128, kBrickW = 64, kBrickH = 32, kMortar = 3;
+  Texture tex = Texture::make2D(TextureFormat::SRGB8_A8, kSize, kSize, 0);
+  const Vec3f brick{0.50f, 0.19f, 0.11f}, mortar{0.52f, 0.50f, 0.46f};
+  for (int y = 0; y < kSize; ++y) {
+    const int course = y / kBrickH, by = y % kBrickH;
+    const int shifted = (course % 2 == 1) ? kBrickW / 2 : 0;
+    for (int x = 0; x < kSize; ++x) {
+      const int sx = (x + shifted) % kSize, bx = sx % kBrickW;
+      const bool isMortar = by < kMortar || bx < kMortar;
+      const float grain = hash01(uint32_t(x), uint32_t(y), 5u) - 0.5f;
+      const float own = hash01(uint32_t(sx / kBrickW), uint32_t(course), 6u);
+      const float shade = isMortar ? 1.0f + 0.08f * grain : 0.78f + 0.40f * own + 0.16f * grain;
+      const Vec3f c = (isMortar ? mortar : brick) * shade;
+      tex.setTexel(0, x, y, 0, {c.x, c.y, c.z, 1.0f});
+    }
+  }
+  tex.generateMipmaps();
+  return tex;
+}
+
+// The wall's baked light map over its front face (u right, v up), stored at half intensity for
+// combine::modulate2x (0.5 = the base texture as it is): dim ambient, a soft warm spot of lamplight at
+// kLightMapSpot, and a shadow that deepens towards the right and at the foot of the wall.
+constexpr float kLightMapSpotU = 0.30f, kLightMapSpotV = 0.58f;
+constexpr float kLightMapDarkU = 0.88f, kLightMapDarkV = 0.30f;
+Texture makeLightMap() {
+  constexpr int kW = 64, kH = 32;
+  Texture tex = Texture::make2D(TextureFormat::RGBA8_UNorm, kW, kH, 0);
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      const float u = (float(x) + 0.5f) / float(kW), v = (float(y) + 0.5f) / float(kH);
+      // The spot: an ellipse (the face is twice as wide as tall), full inside 0.05, gone by 0.30.
+      const float du = (u - kLightMapSpotU) * 1.0f, dv = (v - kLightMapSpotV) * 0.5f;
+      const float d = std::sqrt(du * du + dv * dv);
+      const float spot = 1.0f - smoothStep(0.04f, 0.30f, d);
+      const float shadow =
+          (1.0f - 0.75f * smoothStep(0.45f, 1.0f, u)) * (0.55f + 0.45f * smoothStep(0.0f, 0.35f, v));
+      const float ambient = 0.22f * shadow;
+      const Vec3f lamp{0.95f, 0.80f, 0.55f};
+      const Vec3f c =
+          Vec3f{ambient, ambient * 1.02f, ambient * 1.1f} + lamp * (spot * spot * (0.35f + 0.65f * shadow));
+      tex.setTexel(0, x, y, 0, {std::min(c.x, 1.0f), std::min(c.y, 1.0f), std::min(c.z, 1.0f), 1.0f});
+    }
+  }
+  tex.generateMipmaps();
+  return tex;
+}
+
+struct DemoTextures {
+  Texture floor = makeFloorTexture();
+  Texture brick = makeBrickTexture();
+  Texture lightMap = makeLightMap();
+};
+
+// Built on first use, then shared (the initialisation is thread-safe, the textures read-only).
+const DemoTextures& demoTextures() {
+  static const DemoTextures textures;
+  return textures;
+}
 
 struct Object {
   const Mesh* mesh;
@@ -48,6 +171,9 @@ struct Object {
   Pattern pattern = Pattern::Plain;
   Vec3d centre{};           // for sorting and shadow casting
   float castRadius = 0.0f;  // > 0: casts a soft sun shadow and contact occlusion as a sphere of this radius
+  const Texture* texture = nullptr;   // Tiled: the tiles; LightMapped: the base texture
+  const Texture* lightMap = nullptr;  // LightMapped
+  Vec2f uvScale{1.0f, 1.0f};          // LightMapped: the base texture's repeats over the mesh uv
 };
 
 // Shadow and occlusion casters: spheres standing in for the opaque objects (the torus as a ring of them).
@@ -116,20 +242,8 @@ struct MeshVS {
   }
 };
 
-// Box-filtered checkerboard of unit squares (after Inigo Quilez, "filterable procedurals"): the
-// footprint w of a pixel comes from the quad derivatives, so distant squares fade to grey instead of
-// aliasing into moire.
-template <class F> F filteredChecker(const FragmentInput<F>& in, F u, F v) {
-  const F wu = simd::max(simd::abs(in.dFdx(u)), simd::abs(in.dFdy(u))) + F(0.001f);
-  const F wv = simd::max(simd::abs(in.dFdx(v)), simd::abs(in.dFdy(v))) + F(0.001f);
-  const auto tri = [](F x) { return simd::abs(fract(x * F(0.5f)) - F(0.5f)); };
-  const F iu = F(2.0f) * (tri(u - F(0.5f) * wu) - tri(u + F(0.5f) * wu)) / wu;
-  const F iv = F(2.0f) * (tri(v - F(0.5f) * wv) - tri(v + F(0.5f) * wv)) / wv;
-  return F(0.5f) - F(0.5f) * iu * iv;
-}
-
 // Per-pixel Blinn-Phong with a sun and a point light, hemisphere ambient, sphere-caster shadows and
-// occlusion, exponential fog. Back faces flip the normal (two-sided lighting) except on the checkered
+// occlusion, exponential fog. Back faces flip the normal (two-sided lighting) except on the tiled
 // slab, whose back faces are only ever seen where the near plane has cut it open: they are drawn as a
 // hatched cross-section, as in an engineering drawing.
 struct LitFS {
@@ -140,6 +254,11 @@ struct LitFS {
   float alpha;
   Pattern pattern;
   int self;  // index of the object, to skip its own casters
+  const Texture* texture;
+  const Texture* lightMap;
+  Vec2f uvScale;
+  const Sampler* sampler;  // for both textures
+  const Sampler* lightMapSampler;
 
   template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
     const Lighting& l = *lighting;
@@ -148,12 +267,23 @@ struct LitFS {
       out.colors[0] = Vec4<F>(encode(splat<F>(albedo)), F(1.0f));
       return;
     }
-    if (pattern == Pattern::Checker && !in.frontFacing) {
+    if (pattern == Pattern::Tiled && !in.frontFacing) {
       // 45-degree hatching in window pixels: period 12, a third of it dark.
       const F h = fract((in.fragCoord.x + in.fragCoord.y) * F(1.0f / 12.0f));
       const F t = simd::select(h < F(0.33f), F(1.0f), F(0.0f));
       const Vec3<F> cut = mix(splat<F>({0.55f, 0.16f, 0.10f}), splat<F>({0.16f, 0.03f, 0.02f}), t);
       out.colors[0] = Vec4<F>(encode(cut), F(1.0f));
+      return;
+    }
+    if (pattern == Pattern::LightMapped) {
+      // Fixed-function style: base texture x light map x 2, the light map holding all the diffuse light.
+      const Vec2<F> uv(in.varyings[6], in.varyings[7]);
+      const Vec4<F> base = sample(*texture, *sampler, Vec2<F>(uv.x * F(uvScale.x), uv.y * F(uvScale.y)), in);
+      const Vec4<F> light = sample(*lightMap, *lightMapSampler, uv, in);
+      Vec3<F> colour = combine::modulate2x(base, light).xyz();
+      const F fog = exp(-F(l.fogDensity) * length(splat<F>(l.eye) - p));
+      colour = mix(splat<F>(l.fogColour), colour, fog);
+      out.colors[0] = Vec4<F>(encode(colour), F(1.0f));
       return;
     }
     Vec3<F> n = normalize(Vec3<F>(in.varyings[3], in.varyings[4], in.varyings[5]));
@@ -163,9 +293,12 @@ struct LitFS {
     const Vec3<F> v = toEye / eyeDistance;
 
     Vec3<F> base = splat<F>(albedo);
-    if (pattern == Pattern::Checker) {
-      const F c = filteredChecker(in, p.x, p.z);
-      base = mix(splat<F>({0.46f, 0.44f, 0.41f}), splat<F>({0.15f, 0.15f, 0.16f}), c);
+    if (pattern == Pattern::Tiled) {
+      // World-space uv: the mip level (and, at grazing angles, the anisotropic probes along the long
+      // axis of the pixel's footprint) come from the quad's derivatives, so the distant floor is
+      // filtered instead of aliasing.
+      const F scaleUv(1.0f / kFloorTextureMetres);
+      base = sample(*texture, *sampler, Vec2<F>(p.x * scaleUv, p.z * scaleUv), in).xyz();
     }
 
     // Casters: soft sun shadow (the penumbra widens with distance from the caster) and an analytic
@@ -299,6 +432,8 @@ struct Scene {
   Mesh cube = makeBox({1.0f, 1.0f, 1.0f});
   Mesh torus = makeTorus(0.55f, 0.2f, 64, 24);
   Mesh slab = makeBox({kSlabHalfSize, 0.5f * kSlabThickness, kSlabHalfSize});
+  Sampler floorSampler = Sampler::trilinear(AddressMode::Repeat, 16.0f);
+  Sampler lightMapSampler = Sampler::trilinear(AddressMode::ClampToEdge, 4.0f);
   std::vector<Object> opaque, translucent;
   Lighting lighting;
 };
@@ -310,6 +445,15 @@ constexpr Vec3d kBlueBox{-2.4, 0.6, -1.6};
 constexpr Vec3d kGlassSphere{-0.1, 0.5, 2.9};
 constexpr double kGlassRadius = 0.5;
 constexpr Vec3d kPointLight{1.0, 1.7, 2.3};
+// The light-mapped brick wall at the back left, turned towards the camera.
+constexpr Vec3d kWallCentre{-5.0, 0.9, -3.2};
+constexpr Vec3d kWallHalf{1.6, 0.9, 0.12};
+constexpr double kWallYaw = 27.0;
+Mat4d wallModel() { return placed(kWallCentre, kWallYaw) * scale(kWallHalf); }
+// A point on the wall's front face at light-map uv (u, v).
+Vec3d wallPoint(double u, double v) {
+  return transformPoint(wallModel(), Vec3d{2.0 * u - 1.0, 2.0 * v - 1.0, 1.0});
+}
 
 Object sphereObject(const Mesh& mesh, const Vec3d& centre, double radius, Vec3f albedo) {
   Object o{&mesh, translate(centre) * scale(radius), albedo};
@@ -325,12 +469,28 @@ Object boxObject(const Mesh& mesh, const Vec3d& centre, const Vec3d& half, doubl
   return o;
 }
 
-void buildScene(Scene& s) {
+void buildScene(Scene& s, const DemoSceneParts& parts) {
+  const DemoTextures& textures = demoTextures();
+  if (!parts.mipmaps) {
+    s.floorSampler = Sampler::bilinear(AddressMode::Repeat);
+    s.lightMapSampler = Sampler::bilinear(AddressMode::ClampToEdge);
+  }
   // Opaque objects. The blue box stands behind the red sphere but is drawn after it, so it only looks
   // right with the depth test.
   Object slab{&s.slab, translate(Vec3d{0.0, -0.5 * kSlabThickness, 0.0}), {1, 1, 1}, 0.25f, 24};
-  slab.pattern = Pattern::Checker;
+  slab.pattern = Pattern::Tiled;
+  slab.texture = &textures.floor;
   s.opaque.push_back(slab);
+  {
+    // Bricks of 0.32 x 0.15 m: the texture (2 x 4 bricks) repeats 5 times across and 3 times up.
+    Object wall{&s.cube, wallModel(), {1, 1, 1}};
+    wall.pattern = Pattern::LightMapped;
+    wall.texture = &textures.brick;
+    wall.lightMap = &textures.lightMap;
+    wall.uvScale = {5.0f, 3.0f};
+    wall.centre = kWallCentre;
+    s.opaque.push_back(wall);
+  }
   {
     Object red = sphereObject(s.sphere, kRedSphere, kRedRadius, {0.85f, 0.04f, 0.03f});
     red.specular = 0.6f;
@@ -417,10 +577,21 @@ void buildScene(Scene& s) {
 }
 
 void drawObject(Renderer& renderer, const Framebuffer& fb, const PipelineState& state, const Camera& camera,
-                const Lighting& lighting, const Object& o, int self) {
+                const Scene& scene, const Object& o, int self) {
   const GpuMesh gpu(*o.mesh);
   MeshVS vs{Mat4f(o.model), Mat3f(normalMatrix(o.model)), camera.viewProjection};
-  LitFS fs{&lighting, o.albedo, o.specular, o.shininess, o.alpha, o.pattern, self};
+  LitFS fs{&scene.lighting,
+           o.albedo,
+           o.specular,
+           o.shininess,
+           o.alpha,
+           o.pattern,
+           self,
+           o.texture,
+           o.lightMap,
+           o.uvScale,
+           &scene.floorSampler,
+           &scene.lightMapSampler};
   DrawArgs args;
   args.count = gpu.indexCount;
   args.indexed = true;
@@ -443,7 +614,7 @@ void renderDemoScene(ColorTarget& color, DepthStencilTarget& depth, const DemoSc
   }
   const Camera camera = makeCamera(color.width(), color.height());
   Scene scene;
-  buildScene(scene);
+  buildScene(scene, parts);
   const Lighting& lighting = scene.lighting;
 
   color.clear({0.45f, 0.55f, 0.70f, 1.0f});
@@ -484,8 +655,8 @@ void renderDemoScene(ColorTarget& color, DepthStencilTarget& depth, const DemoSc
     for (size_t i = 0; i < scene.opaque.size(); ++i) {
       const Object& o = scene.opaque[i];
       // The slab is drawn two-sided so that its inside shows where the near plane cuts it.
-      state.raster.cullMode = o.pattern == Pattern::Checker ? CullMode::None : CullMode::Back;
-      drawObject(renderer, fb, state, camera, lighting, o, int(i));
+      state.raster.cullMode = o.pattern == Pattern::Tiled ? CullMode::None : CullMode::Back;
+      drawObject(renderer, fb, state, camera, scene, o, int(i));
     }
   }
 
@@ -510,7 +681,7 @@ void renderDemoScene(ColorTarget& color, DepthStencilTarget& depth, const DemoSc
     for (const Object* o : order) {
       for (CullMode cull : {CullMode::Front, CullMode::Back}) {
         state.raster.cullMode = cull;
-        drawObject(renderer, fb, state, camera, lighting, *o, -1);
+        drawObject(renderer, fb, state, camera, scene, *o, -1);
       }
     }
   }
@@ -561,6 +732,16 @@ DemoProbes demoProbes(int width, int height) {
   // is behind it.
   probes.glassOverOpaque = glass.point(0.6 * awayFromGlass.x, 0.6 * awayFromGlass.y);
   probes.glassOverFloor = glass.point(-0.1, 0.6);
+
+  // Floor bands clear of every object: far (16 to 40 m out, right of the green sphere) and near
+  // (between the orange ball's shadow and the teal ring, above the cut).
+  const int farTop = at(Vec3d{9.0, 0.0, -40.0}).y, farBottom = at(Vec3d{9.0, 0.0, -16.0}).y;
+  probes.farFloorMin = {int(0.86 * width), farTop + 1};
+  probes.farFloorMax = {int(0.98 * width), farBottom};
+  probes.nearFloorMin = {int(0.40 * width), int(0.78 * height)};
+  probes.nearFloorMax = {int(0.58 * width), int(0.86 * height)};
+  probes.lightMapBright = at(wallPoint(kLightMapSpotU, kLightMapSpotV));
+  probes.lightMapDark = at(wallPoint(kLightMapDarkU, kLightMapDarkV));
   return probes;
 }
 

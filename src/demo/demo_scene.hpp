@@ -1,6 +1,6 @@
 // The built-in demo scene (`tessera render` with no scene file, docs/demo.png).
 //
-// A low camera looks over a large checkered slab that reaches past the camera, so
+// A low camera looks over a large tiled slab that reaches past the camera, so
 // the near plane cuts through it: the band at the bottom of the image is the
 // slab's inside (its back faces, drawn as a hatched cross-section), which only
 // shows where clipping opened the slab. On the slab stand opaque spheres, boxes
@@ -23,6 +23,7 @@ struct DemoSceneParts {
   bool sky = true;          // the gradient; otherwise the targets keep a flat clear colour
   bool opaque = true;       // the slab and the opaque objects
   bool translucent = true;  // the blended objects
+  bool mipmaps = true;      // trilinear + anisotropic texture filtering; otherwise bilinear from level 0 only
 };
 
 // Clears `color` and `depth` (same size, any size the targets allow) and renders
@@ -47,6 +48,11 @@ struct DemoProbes {
   Vec2i occludedByNear;   // the red sphere where it hides the box behind it (drawn later)
   Vec2i glassOverOpaque;  // the glass sphere in front of the red sphere
   Vec2i glassOverFloor;   // the glass sphere in front of the slab only
+  // Rectangles [min, max) of bare floor: far away (a few pixels high, near the horizon) and close by.
+  Vec2i farFloorMin, farFloorMax;
+  Vec2i nearFloorMin, nearFloorMax;
+  Vec2i lightMapBright;  // the light-mapped wall in the bright spot of its light map
+  Vec2i lightMapDark;    // the same wall in the light map's shadowed part
 };
 DemoProbes demoProbes(int width, int height);
 

@@ -350,7 +350,7 @@ Image8 DdsTexture::decodeLevel(int level) const {
 }
 
 Texture toTexture(const DdsTexture& dds) {
-  if (dds.compressed) return toTexture(dds.blocks);
+  if (dds.compressed) return Texture::fromCompressed(dds.blocks);  // kept compressed
   if (dds.levels.empty()) throw Error(ErrorCode::InvalidArgument, "toTexture: empty DdsTexture");
   Texture texture =
       Texture::make2D(dds.srgb ? TextureFormat::SRGB8_A8 : TextureFormat::RGBA8_UNorm, dds.levels[0].width,

@@ -1,8 +1,7 @@
-#include <tessera/texture/sampler.hpp>
-
 #include <string>
 
 #include <tessera/core/error.hpp>
+#include <tessera/texture/sampler.hpp>
 
 namespace tessera {
 
@@ -18,8 +17,10 @@ void checkAddress(const char* field, AddressMode mode) {
 }  // namespace
 
 void Sampler::validate() const {
-  if (unsigned(minFilter) > unsigned(Filter::Linear)) invalid("minFilter " + std::to_string(int(minFilter)) + " is not a Filter");
-  if (unsigned(magFilter) > unsigned(Filter::Linear)) invalid("magFilter " + std::to_string(int(magFilter)) + " is not a Filter");
+  if (unsigned(minFilter) > unsigned(Filter::Linear))
+    invalid("minFilter " + std::to_string(int(minFilter)) + " is not a Filter");
+  if (unsigned(magFilter) > unsigned(Filter::Linear))
+    invalid("magFilter " + std::to_string(int(magFilter)) + " is not a Filter");
   if (unsigned(mipFilter) > unsigned(MipFilter::Linear)) {
     invalid("mipFilter " + std::to_string(int(mipFilter)) + " is not a MipFilter");
   }

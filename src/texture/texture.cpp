@@ -1,10 +1,9 @@
-#include <tessera/texture/texture.hpp>
-
 #include <algorithm>
 #include <cstring>
 #include <string>
 
 #include <tessera/core/error.hpp>
+#include <tessera/texture/texture.hpp>
 
 namespace tessera {
 
@@ -54,7 +53,8 @@ Layout layoutOf(const TextureDesc& desc) {
   if (unsigned(type) > unsigned(TextureType::Tex2DArray)) {
     invalid("type " + std::to_string(int(type)) + " is not a TextureType");
   }
-  if (!isValid(desc.format)) invalid("format " + std::to_string(int(desc.format)) + " is not a TextureFormat");
+  if (!isValid(desc.format))
+    invalid("format " + std::to_string(int(desc.format)) + " is not a TextureFormat");
   checkPositive("width", desc.width);
   checkPositive("height", desc.height);
   checkPositive("depth", desc.depth);
@@ -87,6 +87,10 @@ Layout layoutOf(const TextureDesc& desc) {
       break;
     case TextureType::Tex2DArray: checkOne("depth", desc.depth, type); break;
   }
+  if (isCompressedFormat(desc.format) && (type == TextureType::Tex1D || type == TextureType::Tex3D)) {
+    invalid(std::string("format ") + toString(desc.format) + " (block-compressed) cannot be a " +
+            toString(type) + " texture");
+  }
   checkLimit("width", desc.width, sideLimit, type);
   checkLimit("height", desc.height, sideLimit, type);
   checkLimit("depth", desc.depth, sideLimit, type);
@@ -94,14 +98,15 @@ Layout layoutOf(const TextureDesc& desc) {
 
   const int full = Texture::fullMipCount(desc.width, desc.height, desc.depth);
   if (desc.levels < 0 || desc.levels > full) {
-    invalid("levels " + std::to_string(desc.levels) + " must be in [0, " + std::to_string(full) +
-            "] for " + std::to_string(desc.width) + "x" + std::to_string(desc.height) + "x" +
+    invalid("levels " + std::to_string(desc.levels) + " must be in [0, " + std::to_string(full) + "] for " +
+            std::to_string(desc.width) + "x" + std::to_string(desc.height) + "x" +
             std::to_string(desc.depth) + " (0 = the full chain)");
   }
   Layout layout;
   layout.layers = type == TextureType::Cube ? 6 : desc.layers;
   const int count = desc.levels == 0 ? full : desc.levels;
-  const int64_t bpp = textureFormatInfo(desc.format).bytesPerTexel;
+  const TextureFormatInfo& info = textureFormatInfo(desc.format);
+  const int64_t bpp = info.bytesPerTexel;
   int64_t offset = 0;
   for (int l = 0; l < count; ++l) {
     TextureLevel level;
@@ -109,20 +114,24 @@ Layout layoutOf(const TextureDesc& desc) {
     level.height = std::max(1, desc.height >> l);
     level.depth = std::max(1, desc.depth >> l);
     level.offset = size_t(offset);
-    level.rowBytes = size_t(level.width * bpp);
-    level.sliceBytes = level.rowBytes * size_t(level.height);
+    if (info.compressed) {
+      level.rowBytes = size_t((level.width + 3) / 4) * size_t(info.blockBytes);
+      level.sliceBytes = level.rowBytes * size_t((level.height + 3) / 4);
+    } else {
+      level.rowBytes = size_t(level.width * bpp);
+      level.sliceBytes = level.rowBytes * size_t(level.height);
+    }
     level.layerBytes = level.sliceBytes * size_t(level.depth);
     // Each factor is <= 2^14 (2^11 in 3D) and layers <= 2^11, so the product fits int64.
     offset += int64_t(level.layerBytes) * layout.layers;
     layout.levels.push_back(level);
   }
   if (offset > kMaxTextureBytes) {
-    throw Error(ErrorCode::LimitExceeded, "Texture: total size " + std::to_string(offset) + " bytes (" +
-                                              std::to_string(desc.width) + "x" + std::to_string(desc.height) +
-                                              "x" + std::to_string(desc.depth) + ", " +
-                                              std::to_string(layout.layers) + " layers, " +
-                                              std::to_string(count) + " levels, " + toString(desc.format) +
-                                              ") exceeds the limit of " + std::to_string(kMaxTextureBytes));
+    throw Error(ErrorCode::LimitExceeded,
+                "Texture: total size " + std::to_string(offset) + " bytes (" + std::to_string(desc.width) +
+                    "x" + std::to_string(desc.height) + "x" + std::to_string(desc.depth) + ", " +
+                    std::to_string(layout.layers) + " layers, " + std::to_string(count) + " levels, " +
+                    toString(desc.format) + ") exceeds the limit of " + std::to_string(kMaxTextureBytes));
   }
   layout.bytes = offset;
   return layout;
@@ -168,10 +177,33 @@ Texture Texture::make2DArray(TextureFormat format, int width, int height, int la
   return Texture({TextureType::Tex2DArray, format, width, height, 1, layers, levels});
 }
 
+Texture Texture::fromCompressed(const CompressedImage& image) {
+  if (image.empty()) throw Error(ErrorCode::InvalidArgument, "Texture::fromCompressed: empty CompressedImage");
+  Texture texture = make2D(textureFormatOf(image.format(), image.srgb()), image.width(0), image.height(0),
+                           image.levels());
+  for (int l = 0; l < image.levels(); ++l) {
+    texture.upload(l, image.levelData(l), CompressedImage::levelBytes(image.format(), image.width(l),
+                                                                      image.height(l)));
+  }
+  return texture;
+}
+
+size_t Texture::rgba8Bytes() const {
+  size_t total = 0;
+  for (const TextureLevel& l : levels_) {
+    total += size_t(l.width) * size_t(l.height) * size_t(l.depth) * size_t(layers_) * 4u;
+  }
+  return total;
+}
+
+double Texture::storageRatioVsRgba8() const {
+  return data_.empty() ? 0.0 : double(rgba8Bytes()) / double(data_.size());
+}
+
 const TextureLevel& Texture::level_(int level) const {
   if (level < 0 || level >= levels()) {
-    throw Error(ErrorCode::OutOfRange, "Texture: level " + std::to_string(level) + " outside [0, " +
-                                           std::to_string(levels()) + ")");
+    throw Error(ErrorCode::OutOfRange,
+                "Texture: level " + std::to_string(level) + " outside [0, " + std::to_string(levels()) + ")");
   }
   return levels_[size_t(level)];
 }
@@ -222,22 +254,33 @@ size_t Texture::texelOffset(int level, int x, int y, int z, const char* what) co
                                            std::to_string(l.width) + "x" + std::to_string(l.height) + "x" +
                                            std::to_string(zCount) + ")");
   }
+  if (info_->compressed) return l.offset + size_t(z) * l.sliceBytes;  // the layer; x, y are in blocks
   // A 3D slice and a layer are both sliceBytes apart (3D textures have one layer; layers have depth 1).
-  return l.offset + size_t(z) * l.sliceBytes + size_t(y) * l.rowBytes + size_t(x) * size_t(info_->bytesPerTexel);
+  return l.offset + size_t(z) * l.sliceBytes + size_t(y) * l.rowBytes +
+         size_t(x) * size_t(info_->bytesPerTexel);
 }
 
 Vec4f Texture::texel(int level, int x, int y, int z) const {
+  if (info_->compressed) {
+    const size_t layer = texelOffset(level, x, y, z, "texel");
+    return texel::decodeBlockTexel(format_, data_.data() + layer, levels_[size_t(level)].rowBytes, x, y);
+  }
   return texel::decode(format_, data_.data() + texelOffset(level, x, y, z, "texel"));
 }
 
 void Texture::setTexel(int level, int x, int y, int z, const Vec4f& value) {
+  if (info_->compressed) {
+    throw Error(ErrorCode::Unsupported, std::string("Texture::setTexel: format ") + toString(format_) +
+                                            " is block-compressed; upload whole levels of blocks instead");
+  }
   texel::encode(format_, value, data_.data() + texelOffset(level, x, y, z, "setTexel"));
 }
 
 namespace {
 
 // Averages `count` source texels of `format` into `dst` by `filter` (see MipmapFilter).
-void averageTexels(TextureFormat format, MipmapFilter filter, const uint8_t* const* src, int count, uint8_t* dst) {
+void averageTexels(TextureFormat format, MipmapFilter filter, const uint8_t* const* src, int count,
+                   uint8_t* dst) {
   const TextureFormatInfo& info = textureFormatInfo(format);
   if (filter == MipmapFilter::TruncatingBox8) {
     for (int c = 0; c < info.channels; ++c) {
@@ -303,6 +346,11 @@ void averageTexels(TextureFormat format, MipmapFilter filter, const uint8_t* con
 }  // namespace
 
 void Texture::generateMipmaps(MipmapFilter filter) {
+  if (info_->compressed) {
+    throw Error(ErrorCode::Unsupported, std::string("Texture::generateMipmaps: format ") + toString(format_) +
+                                            " is block-compressed; its mip levels must be supplied "
+                                            "(upload each level's blocks, as a DDS file's mip chain)");
+  }
   if (filter == MipmapFilter::TruncatingBox8 && !info_->eightBit) {
     invalid(std::string("generateMipmaps: filter TruncatingBox8 needs an 8-bit format, not ") +
             toString(format_));

@@ -1,6 +1,4 @@
 // Texture objects: formats and their conversions, size limits and errors, uploads, mip-chain generation.
-#include <tessera/texture/texture.hpp>
-
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -11,6 +9,7 @@
 
 #include <tessera/core/error.hpp>
 #include <tessera/texture/format.hpp>
+#include <tessera/texture/texture.hpp>
 
 namespace tessera {
 namespace {
@@ -54,9 +53,9 @@ TEST(TextureFormat, HalfFloatRoundsToNearestEven) {
   EXPECT_EQ(texel::floatToHalf(65519.0f), 0x7bff);
   EXPECT_EQ(texel::floatToHalf(65520.0f), 0x7c00);  // rounds to infinity
   EXPECT_EQ(texel::floatToHalf(-1e10f), 0xfc00);
-  EXPECT_EQ(texel::floatToHalf(std::ldexp(1.0f, -25)), 0x0000);      // tie with 0 -> 0
-  EXPECT_EQ(texel::floatToHalf(std::ldexp(3.0f, -26)), 0x0001);      // 0.75 units of 2^-24 -> 1
-  EXPECT_EQ(texel::floatToHalf(std::ldexp(3.0f, -25)), 0x0002);      // 1.5 units -> 2 (even)
+  EXPECT_EQ(texel::floatToHalf(std::ldexp(1.0f, -25)), 0x0000);  // tie with 0 -> 0
+  EXPECT_EQ(texel::floatToHalf(std::ldexp(3.0f, -26)), 0x0001);  // 0.75 units of 2^-24 -> 1
+  EXPECT_EQ(texel::floatToHalf(std::ldexp(3.0f, -25)), 0x0002);  // 1.5 units -> 2 (even)
   EXPECT_EQ(texel::floatToHalf(-0.0f), 0x8000);
 }
 
@@ -94,9 +93,13 @@ TEST(TextureFormat, DecodeAndEncodeEveryFormat) {
   const Case cases[] = {
       {TextureFormat::R8_UNorm, {0.5f, 0.7f, 0.1f, 0.2f}, {128 / 255.0f, 0, 0, 1}},
       {TextureFormat::RG8_UNorm, {1.5f, -1.0f, 0, 0}, {1, 0, 0, 1}},
-      {TextureFormat::RGBA8_UNorm, {0.1f, 0.2f, 0.3f, 0.4f}, {26 / 255.0f, 51 / 255.0f, 77 / 255.0f, 102 / 255.0f}},
+      {TextureFormat::RGBA8_UNorm,
+       {0.1f, 0.2f, 0.3f, 0.4f},
+       {26 / 255.0f, 51 / 255.0f, 77 / 255.0f, 102 / 255.0f}},
       {TextureFormat::SRGB8_A8, {0.5f, 0.0f, 1.0f, 0.5f}, {texel::kSrgbToLinear[188], 0, 1, 128 / 255.0f}},
-      {TextureFormat::R16_Float, {0.333f, 9, 9, 9}, {texel::halfToFloat(texel::floatToHalf(0.333f)), 0, 0, 1}},
+      {TextureFormat::R16_Float,
+       {0.333f, 9, 9, 9},
+       {texel::halfToFloat(texel::floatToHalf(0.333f)), 0, 0, 1}},
       {TextureFormat::RGBA16_Float, {1, -2, 65504, 0.5f}, {1, -2, 65504, 0.5f}},
       {TextureFormat::R32_Float, {0.1f, 9, 9, 9}, {0.1f, 0, 0, 1}},
       {TextureFormat::RGBA32_Float, {0.1f, -1e30f, 3, 4}, {0.1f, -1e30f, 3, 4}},
@@ -108,7 +111,8 @@ TEST(TextureFormat, DecodeAndEncodeEveryFormat) {
     uint8_t bytes[16] = {};
     texel::encode(c.format, c.in, bytes);
     const Vec4f v = texel::decode(c.format, bytes);
-    for (int i = 0; i < 4; ++i) EXPECT_EQ(bitsOf(v[i]), bitsOf(c.out[i])) << toString(c.format) << " channel " << i;
+    for (int i = 0; i < 4; ++i)
+      EXPECT_EQ(bitsOf(v[i]), bitsOf(c.out[i])) << toString(c.format) << " channel " << i;
   }
   // D24 ignores the top byte.
   const uint32_t word = 0xff000000u | 16777215u;
@@ -118,38 +122,65 @@ TEST(TextureFormat, DecodeAndEncodeEveryFormat) {
 }
 
 TEST(TextureLimits, TooLargeIsRefusedBeforeAllocation) {
-  expectError([] { Texture::make2D(TextureFormat::R8_UNorm, 16385, 4); }, ErrorCode::LimitExceeded, "width 16385");
-  expectError([] { Texture::make2D(TextureFormat::R8_UNorm, 4, 20000); }, ErrorCode::LimitExceeded, "height 20000");
+  expectError([] { Texture::make2D(TextureFormat::R8_UNorm, 16385, 4); }, ErrorCode::LimitExceeded,
+              "width 16385");
+  expectError([] { Texture::make2D(TextureFormat::R8_UNorm, 4, 20000); }, ErrorCode::LimitExceeded,
+              "height 20000");
   expectError([] { Texture::make1D(TextureFormat::R8_UNorm, 16385); }, ErrorCode::LimitExceeded, "width");
-  expectError([] { Texture::make3D(TextureFormat::R8_UNorm, 4, 4, 2049); }, ErrorCode::LimitExceeded, "depth 2049");
+  expectError([] { Texture::make3D(TextureFormat::R8_UNorm, 4, 4, 2049); }, ErrorCode::LimitExceeded,
+              "depth 2049");
   expectError([] { Texture::makeCube(TextureFormat::R8_UNorm, 16385); }, ErrorCode::LimitExceeded, "width");
   expectError([] { Texture::make2DArray(TextureFormat::R8_UNorm, 4, 4, 2049); }, ErrorCode::LimitExceeded,
               "layers 2049");
   // 16384^2 RGBA32F is 4 GiB: refused from the arithmetic alone (allocating it would fail the test run).
   expectError([] { Texture::make2D(TextureFormat::RGBA32_Float, 16384, 16384); }, ErrorCode::LimitExceeded,
               "total size");
-  expectError([] { Texture::requiredBytes({TextureType::Tex3D, TextureFormat::RGBA32_Float, 2048, 2048, 2048}); },
+  expectError(
+      [] {
+        Texture::requiredBytes({TextureType::Tex3D, TextureFormat::RGBA32_Float, 2048, 2048, 2048});
+      },
+      ErrorCode::LimitExceeded, "total size");
+  expectError([] { Texture::make2DArray(TextureFormat::RGBA8_UNorm, 16384, 16384, 2048); },
               ErrorCode::LimitExceeded, "total size");
-  expectError([] { Texture::make2DArray(TextureFormat::RGBA8_UNorm, 16384, 16384, 2048); }, ErrorCode::LimitExceeded,
-              "total size");
   // Exactly at the limit is fine (16384 x 16384 R8 with its chain is ~358 MB: only computed here).
   EXPECT_EQ(Texture::requiredBytes({TextureType::Tex2D, TextureFormat::R8_UNorm, 16384, 1, 1, 1, 0}), 32767);
 }
 
 TEST(TextureLimits, BadArgumentsNameTheField) {
   expectError([] { Texture::make2D(TextureFormat::R8_UNorm, 0, 4); }, ErrorCode::InvalidArgument, "width 0");
-  expectError([] { Texture::make2D(TextureFormat::R8_UNorm, 4, -1); }, ErrorCode::InvalidArgument, "height -1");
-  expectError([] { Texture({TextureType::Tex2D, TextureFormat::R8_UNorm, 4, 4, 2}); }, ErrorCode::InvalidArgument,
-              "depth 2");
-  expectError([] { Texture({TextureType::Tex1D, TextureFormat::R8_UNorm, 4, 2}); }, ErrorCode::InvalidArgument,
-              "height 2");
-  expectError([] { Texture({TextureType::Cube, TextureFormat::R8_UNorm, 4, 8}); }, ErrorCode::InvalidArgument,
-              "square");
-  expectError([] { Texture::make2D(TextureFormat::R8_UNorm, 4, 4, 4); }, ErrorCode::InvalidArgument, "levels 4");
-  expectError([] { Texture::make2D(TextureFormat::R8_UNorm, 4, 4, -1); }, ErrorCode::InvalidArgument, "levels");
-  expectError([] { Texture::make3D(TextureFormat::D32_Float, 4, 4, 4); }, ErrorCode::InvalidArgument, "format");
-  expectError([] { Texture({TextureType(9), TextureFormat::R8_UNorm, 4, 4}); }, ErrorCode::InvalidArgument, "type");
-  expectError([] { Texture({TextureType::Tex2D, TextureFormat(42), 4, 4}); }, ErrorCode::InvalidArgument, "format");
+  expectError([] { Texture::make2D(TextureFormat::R8_UNorm, 4, -1); }, ErrorCode::InvalidArgument,
+              "height -1");
+  expectError(
+      [] {
+        Texture({TextureType::Tex2D, TextureFormat::R8_UNorm, 4, 4, 2});
+      },
+      ErrorCode::InvalidArgument, "depth 2");
+  expectError(
+      [] {
+        Texture({TextureType::Tex1D, TextureFormat::R8_UNorm, 4, 2});
+      },
+      ErrorCode::InvalidArgument, "height 2");
+  expectError(
+      [] {
+        Texture({TextureType::Cube, TextureFormat::R8_UNorm, 4, 8});
+      },
+      ErrorCode::InvalidArgument, "square");
+  expectError([] { Texture::make2D(TextureFormat::R8_UNorm, 4, 4, 4); }, ErrorCode::InvalidArgument,
+              "levels 4");
+  expectError([] { Texture::make2D(TextureFormat::R8_UNorm, 4, 4, -1); }, ErrorCode::InvalidArgument,
+              "levels");
+  expectError([] { Texture::make3D(TextureFormat::D32_Float, 4, 4, 4); }, ErrorCode::InvalidArgument,
+              "format");
+  expectError(
+      [] {
+        Texture({TextureType(9), TextureFormat::R8_UNorm, 4, 4});
+      },
+      ErrorCode::InvalidArgument, "type");
+  expectError(
+      [] {
+        Texture({TextureType::Tex2D, TextureFormat(42), 4, 4});
+      },
+      ErrorCode::InvalidArgument, "format");
 }
 
 TEST(TextureObject, SizesLevelsAndUploads) {
@@ -192,10 +223,9 @@ std::vector<uint8_t> bytesOfLevel(const Texture& t, int level) {
 
 TEST(TextureMipmap, PowerOfTwoBoxRoundsToNearest) {
   Texture t = Texture::make2D(TextureFormat::R8_UNorm, 4, 4, 0);
-  const uint8_t l0[16] = {0, 1, 10, 20,  //
-                          2, 4, 30, 41,  //
-                          100, 100, 255, 255,
-                          101, 100, 254, 255};
+  const uint8_t l0[16] = {0,   1,   10,  20,  //
+                          2,   4,   30,  41,  //
+                          100, 100, 255, 255, 101, 100, 254, 255};
   t.upload(0, l0, 16);
   t.generateMipmaps();
   // (0 + 1 + 2 + 4) / 4 = 1.75 -> 2; (10 + 20 + 30 + 41) / 4 = 25.25 -> 25; 401 / 4 = 100.25 -> 100;
@@ -215,8 +245,8 @@ TEST(TextureMipmap, PowerOfTwoBoxRoundsToNearest) {
 TEST(TextureMipmap, NonPowerOfTwoUsesTheTexelsThatExist) {
   // 5x3 -> 2x1 -> 1x1. Level 1 texel (x, 0) averages (2x..2x+1, 0..1): column 4 and row 2 are dropped.
   Texture t = Texture::make2D(TextureFormat::R32_Float, 5, 3, 0);
-  const float l0[15] = {1, 2, 3, 4, 100,  //
-                        5, 6, 7, 8, 100,  //
+  const float l0[15] = {1,   2,   3,   4,   100,  //
+                        5,   6,   7,   8,   100,  //
                         100, 100, 100, 100, 100};
   t.upload(0, l0, sizeof l0);
   t.generateMipmaps();

@@ -131,7 +131,8 @@ class CompressedImage {
 // RGBA8_UNorm, so the sampling functions of sample.hpp (filtering, mipmaps, addressing) apply. Block row 0
 // (the top of the image in a DDS file) becomes texture row 0, t = 0: Direct3D's convention; an OpenGL-style
 // t-up mapping sees it upside down. Throws what Texture throws (e.g. LimitExceeded above 16384 per side).
-// The texture holds 4 bytes per texel: use CompressedImage::texel() to read blocks without expanding them.
+// The texture holds 4 bytes per texel: Texture::fromCompressed (texture.hpp) keeps the blocks compressed
+// and samples them the same.
 Texture toTexture(const CompressedImage& image);
 
 }  // namespace tessera

@@ -50,8 +50,10 @@ struct DdsTexture {
   Image8 decodeLevel(int level) const;
 };
 
-// A 2D Texture of every level (texture.hpp): BC files through toTexture(CompressedImage), uncompressed ones
-// uploaded as RGBA8_UNorm (SRGB8_A8 for the DX10 _SRGB formats). Row 0 of the file is texture row 0.
+// A 2D Texture of every level (texture.hpp): BC files kept compressed through Texture::fromCompressed
+// (format BCn_UNorm, BCn_SRGB for the DX10 _SRGB formats; sampling decodes texels on demand; use
+// toTexture(dds.blocks) for a decompressed RGBA8 copy), uncompressed ones uploaded as RGBA8_UNorm
+// (SRGB8_A8 for the DX10 _SRGB formats). Row 0 of the file is texture row 0.
 Texture toTexture(const DdsTexture& dds);
 
 // Reads the DDS file at `path`.

@@ -9,6 +9,11 @@
 //   D16_UNorm 2 (uint16)                            d / 65535
 //   D24_UNorm 4 (uint32, depth in bits 23..0, bits 31..24 ignored, "D24X8")   d / 16777215
 //   D32_Float 4 (float)                             as stored
+//   BC1_UNorm / BC1_SRGB                            8-byte 4x4 blocks (compressed.hpp), 4 bits per texel
+//   BC2_UNorm / BC2_SRGB, BC3_UNorm / BC3_SRGB      16-byte 4x4 blocks, 8 bits per texel
+// The BC formats are block-compressed: a level is stored as ceil(w / 4) x ceil(h / 4) blocks, block rows
+// top to bottom, and each texel read decodes only that texel of its block (decodeBcTexel) to RGBA8, then
+// as RGBA8_UNorm (the _SRGB variants as SRGB8_A8: RGB through the sRGB EOTF, A as UNorm).
 // A format with fewer than four channels reads the missing ones as G = B = 0, A = 1 (OpenGL's rule for
 // R and RG textures; depth textures read (d, 0, 0, 1), GL core's DEPTH_TEXTURE_MODE = RED).
 //
@@ -25,6 +30,7 @@
 #include <cstring>
 
 #include <tessera/math/vec.hpp>
+#include <tessera/texture/compressed.hpp>
 
 namespace tessera {
 
@@ -40,8 +46,14 @@ enum class TextureFormat : uint8_t {
   D16_UNorm,
   D24_UNorm,
   D32_Float,
+  BC1_UNorm,
+  BC1_SRGB,
+  BC2_UNorm,
+  BC2_SRGB,
+  BC3_UNorm,
+  BC3_SRGB,
 };
-constexpr int kTextureFormatCount = 11;
+constexpr int kTextureFormatCount = 17;
 
 struct TextureFormatInfo {
   const char* name;  // "RGBA8_UNorm"
@@ -49,7 +61,9 @@ struct TextureFormatInfo {
   int channels;  // 1, 2 or 4 stored channels (depth: 1)
   bool srgb;
   bool depth;
-  bool eightBit;  // one byte per channel (R8, RG8, RGBA8, SRGB8_A8)
+  bool eightBit;    // one byte per channel (R8, RG8, RGBA8, SRGB8_A8)
+  bool compressed;  // a BC format: bytesPerTexel is 0 and blockBytes gives the 4x4 block's size
+  int blockBytes;   // 8 (BC1) or 16 (BC2, BC3); 0 for the uncompressed formats
 };
 
 // Throws tessera::Error(InvalidArgument) for a value outside the enum.
@@ -58,6 +72,24 @@ bool isValid(TextureFormat format);
 inline bool isDepthFormat(TextureFormat format) {
   return format == TextureFormat::D16_UNorm || format == TextureFormat::D24_UNorm ||
          format == TextureFormat::D32_Float;
+}
+constexpr bool isCompressedFormat(TextureFormat format) {
+  return format >= TextureFormat::BC1_UNorm && format <= TextureFormat::BC3_SRGB;
+}
+// The block format of a BC TextureFormat (BcFormat::Bc1 for any other format).
+constexpr BcFormat bcFormatOf(TextureFormat format) {
+  return format == TextureFormat::BC2_UNorm || format == TextureFormat::BC2_SRGB   ? BcFormat::Bc2
+         : format == TextureFormat::BC3_UNorm || format == TextureFormat::BC3_SRGB ? BcFormat::Bc3
+                                                                                   : BcFormat::Bc1;
+}
+// The TextureFormat that holds blocks of `format` (the _SRGB variant when `srgb`).
+constexpr TextureFormat textureFormatOf(BcFormat format, bool srgb) {
+  switch (format) {
+    case BcFormat::Bc1: return srgb ? TextureFormat::BC1_SRGB : TextureFormat::BC1_UNorm;
+    case BcFormat::Bc2: return srgb ? TextureFormat::BC2_SRGB : TextureFormat::BC2_UNorm;
+    case BcFormat::Bc3: return srgb ? TextureFormat::BC3_SRGB : TextureFormat::BC3_UNorm;
+  }
+  return TextureFormat::BC1_UNorm;
 }
 const char* toString(TextureFormat format);
 
@@ -111,32 +143,49 @@ inline Vec4f decode(TextureFormat format, const uint8_t* p) {
       return {kUNorm8ToFloat[p[0]], kUNorm8ToFloat[p[1]], kUNorm8ToFloat[p[2]], kUNorm8ToFloat[p[3]]};
     case TextureFormat::SRGB8_A8:
       return {kSrgbToLinear[p[0]], kSrgbToLinear[p[1]], kSrgbToLinear[p[2]], kUNorm8ToFloat[p[3]]};
-    case TextureFormat::R16_Float:
-      std::memcpy(h, p, 2);
-      return {halfToFloat(h[0]), 0.0f, 0.0f, 1.0f};
+    case TextureFormat::R16_Float: std::memcpy(h, p, 2); return {halfToFloat(h[0]), 0.0f, 0.0f, 1.0f};
     case TextureFormat::RGBA16_Float:
       std::memcpy(h, p, 8);
       return {halfToFloat(h[0]), halfToFloat(h[1]), halfToFloat(h[2]), halfToFloat(h[3])};
     case TextureFormat::R32_Float:
-    case TextureFormat::D32_Float:
-      std::memcpy(f, p, 4);
-      return {f[0], 0.0f, 0.0f, 1.0f};
-    case TextureFormat::RGBA32_Float:
-      std::memcpy(f, p, 16);
-      return {f[0], f[1], f[2], f[3]};
-    case TextureFormat::D16_UNorm:
-      std::memcpy(h, p, 2);
-      return {float(h[0]) / 65535.0f, 0.0f, 0.0f, 1.0f};
+    case TextureFormat::D32_Float: std::memcpy(f, p, 4); return {f[0], 0.0f, 0.0f, 1.0f};
+    case TextureFormat::RGBA32_Float: std::memcpy(f, p, 16); return {f[0], f[1], f[2], f[3]};
+    case TextureFormat::D16_UNorm: std::memcpy(h, p, 2); return {float(h[0]) / 65535.0f, 0.0f, 0.0f, 1.0f};
     case TextureFormat::D24_UNorm:
       std::memcpy(&u, p, 4);
       return {float(u & 0xffffffu) / 16777215.0f, 0.0f, 0.0f, 1.0f};
+    case TextureFormat::BC1_UNorm:
+    case TextureFormat::BC1_SRGB:
+    case TextureFormat::BC2_UNorm:
+    case TextureFormat::BC2_SRGB:
+    case TextureFormat::BC3_UNorm:
+    case TextureFormat::BC3_SRGB: break;  // block formats: decodeBlockTexel
   }
   return {0.0f, 0.0f, 0.0f, 0.0f};
 }
 
+// Texel (x, y) of a BC level whose block rows are `rowBytes` apart from `level` (its first block),
+// decoding only that texel of its block; the _SRGB formats read RGB through kSrgbToLinear. Fmt is one
+// of the BC formats.
+template <TextureFormat Fmt> inline Vec4f decodeBlockTexel(const uint8_t* level, size_t rowBytes, int x, int y) {
+  constexpr BcFormat bc = bcFormatOf(Fmt);
+  constexpr bool srgb =
+      Fmt == TextureFormat::BC1_SRGB || Fmt == TextureFormat::BC2_SRGB || Fmt == TextureFormat::BC3_SRGB;
+  const uint8_t* block = level + size_t(y >> 2) * rowBytes + size_t(x >> 2) * size_t(bcBlockBytes(bc));
+  const Rgba8 c = decodeBcTexel(bc, block, (y & 3) * 4 + (x & 3));
+  if constexpr (srgb) {
+    return {kSrgbToLinear[c[0]], kSrgbToLinear[c[1]], kSrgbToLinear[c[2]], kUNorm8ToFloat[c[3]]};
+  } else {
+    return {kUNorm8ToFloat[c[0]], kUNorm8ToFloat[c[1]], kUNorm8ToFloat[c[2]], kUNorm8ToFloat[c[3]]};
+  }
+}
+// The same for a format known only at run time (any BC format).
+Vec4f decodeBlockTexel(TextureFormat format, const uint8_t* level, size_t rowBytes, int x, int y);
+
 // Stores `value` as a texel of `format` at `p` (bytesPerTexel bytes): UNorm channels clamped to [0, 1]
 // and rounded to nearest, sRGB through linearToSrgb8, binary16 rounded to nearest even, depth UNorm
-// clamped and rounded. Channels the format does not store are ignored.
+// clamped and rounded. Channels the format does not store are ignored. The BC formats cannot be
+// written texel by texel: tessera::Error(Unsupported).
 void encode(TextureFormat format, const Vec4f& value, uint8_t* p);
 
 }  // namespace texel

@@ -38,6 +38,9 @@
 //   ClampToBorder (texels outside read borderColor), MirrorClampToEdge. Texel-space coordinates are
 //   clamped to +-2^30 (NaN to -2^30) before floor and weights, so every input gives a defined result
 //   and only NaN texels make a NaN.
+// Block-compressed textures (BC1/BC2/BC3, format.hpp): every texel a lookup or texelFetch reads is
+//   decoded alone from its 4x4 block (decodeBcTexel), so they sample exactly as the decompressed levels
+//   stored as RGBA8_UNorm (SRGB8_A8 for the _SRGB formats) would.
 // Cube maps, section 8.13 table 8.19: the major axis is the largest |r| component (ties prefer z, then
 //   y, over x; a -0 component counts as positive), (s, t) = ((sc / |ma| + 1) / 2, (tc / |ma| + 1) / 2)
 //   on face +X (-rz, -ry), -X (rz, -ry), +Y (rx, rz), -Y (rx, -rz), +Z (rx, -ry), -Z (-rx, -ry).
@@ -126,7 +129,9 @@ template <LaneFloat F> struct CoordTraits<Vec3<F>> {
   static Vec3<F> pad(const Vec3<F>& c) { return c; }
 };
 template <class C>
-concept Coord = requires { typename CoordTraits<C>::Lane; };
+concept Coord = requires {
+  typename CoordTraits<C>::Lane;
+};
 template <class C> using LaneOf = typename CoordTraits<C>::Lane;
 
 template <class F> Vec3<F> dFdx3(const FragmentInput<F>& in, const Vec3<F>& c, int dims) {
@@ -137,12 +142,8 @@ template <class F> Vec3<F> dFdy3(const FragmentInput<F>& in, const Vec3<F>& c, i
 }
 
 template <class I> struct FloatOfInt;
-template <> struct FloatOfInt<int32_t> {
-  using type = float;
-};
-template <int N> struct FloatOfInt<simd::Int<N>> {
-  using type = simd::Float<N>;
-};
+template <> struct FloatOfInt<int32_t> { using type = float; };
+template <int N> struct FloatOfInt<simd::Int<N>> { using type = simd::Float<N>; };
 
 // ---- addressing (OpenGL 4.6 table 8.20), per lane in integers; -1 means the border texel ------------------
 inline int wrap(int c, int size, AddressMode mode) {
@@ -189,10 +190,16 @@ void gatherAs(const Texture& tex, const Sampler& smp, const Taps<F>& t, Vec4<F>*
     for (int kz = 0; kz < t.nz; ++kz) {
       for (int ky = 0; ky < t.ny; ++ky) {
         for (int kx = 0; kx < t.nx; ++kx, ++tap) {
-          const Vec4f v = (xs[kx] < 0 || ys[ky] < 0 || zs[kz] < 0)
-                              ? smp.borderColor
-                              : texel::decode(Fmt, base + size_t(zs[kz]) * l.sliceBytes +
-                                                       size_t(ys[ky]) * l.rowBytes + size_t(xs[kx]) * bpp);
+          Vec4f v;
+          if (xs[kx] < 0 || ys[ky] < 0 || zs[kz] < 0) {
+            v = smp.borderColor;
+          } else if constexpr (isCompressedFormat(Fmt)) {
+            // BC textures are 2D, cube or array (z is 0): decode only this texel of its block.
+            v = texel::decodeBlockTexel<Fmt>(base, l.rowBytes, xs[kx], ys[ky]);
+          } else {
+            v = texel::decode(Fmt, base + size_t(zs[kz]) * l.sliceBytes + size_t(ys[ky]) * l.rowBytes +
+                                       size_t(xs[kx]) * bpp);
+          }
           put(out[tap].x, i, v.x);
           put(out[tap].y, i, v.y);
           put(out[tap].z, i, v.z);
@@ -219,6 +226,12 @@ template <class F> void gather(const Texture& tex, const Sampler& smp, const Tap
     TESSERA_GATHER_CASE(D16_UNorm)
     TESSERA_GATHER_CASE(D24_UNorm)
     TESSERA_GATHER_CASE(D32_Float)
+    TESSERA_GATHER_CASE(BC1_UNorm)
+    TESSERA_GATHER_CASE(BC1_SRGB)
+    TESSERA_GATHER_CASE(BC2_UNorm)
+    TESSERA_GATHER_CASE(BC2_SRGB)
+    TESSERA_GATHER_CASE(BC3_UNorm)
+    TESSERA_GATHER_CASE(BC3_SRGB)
 #undef TESSERA_GATHER_CASE
   }
 }
@@ -302,8 +315,8 @@ template <class F>
 Vec4<F> sampleAtLambda(const Texture& tex, const Sampler& smp, int dims, const Vec3<F>& p,
                        const IntT<F>& layer, const F& lambda, const F* ref) {
   const int q = tex.levels() - 1;
-  const bool halfC = smp.magFilter == Filter::Linear && smp.minFilter == Filter::Nearest &&
-                     smp.mipFilter != MipFilter::None;
+  const bool halfC =
+      smp.magFilter == Filter::Linear && smp.minFilter == Filter::Nearest && smp.mipFilter != MipFilter::None;
   const MaskT<F> mag = lambda <= F(halfC ? 0.5f : 0.0f);
   const IntT<F> base(0);
   Vec4<F> magnified, minified;
@@ -464,8 +477,10 @@ Vec4<F> sampleImpl(const Texture& tex, const Sampler& sampler, int coordDims, co
       if (dx != nullptr) {
         const F dAbsX = simd::select(face.negative, -face.major(*dx), face.major(*dx));
         const F dAbsY = simd::select(face.negative, -face.major(*dy), face.major(*dy));
-        gx = {cubeDerivative(sc, face.sc(*dx), absMa, dAbsX), cubeDerivative(tc, face.tc(*dx), absMa, dAbsX), zero};
-        gy = {cubeDerivative(sc, face.sc(*dy), absMa, dAbsY), cubeDerivative(tc, face.tc(*dy), absMa, dAbsY), zero};
+        gx = {cubeDerivative(sc, face.sc(*dx), absMa, dAbsX), cubeDerivative(tc, face.tc(*dx), absMa, dAbsX),
+              zero};
+        gy = {cubeDerivative(sc, face.sc(*dy), absMa, dAbsY), cubeDerivative(tc, face.tc(*dy), absMa, dAbsY),
+              zero};
       }
       faceSampler = sampler;
       faceSampler.addressU = faceSampler.addressV = AddressMode::ClampToEdge;
@@ -479,24 +494,27 @@ Vec4<F> sampleImpl(const Texture& tex, const Sampler& sampler, int coordDims, co
 
 }  // namespace detail::tex
 
-// ---- filtered sampling -------------------------------------------------------------------------------------
-// Implicit LOD from the 2x2 quad (fragment shaders; F = Float<N>, N a multiple of 4).
+// ---- filtered sampling
+// ------------------------------------------------------------------------------------- Implicit LOD from the
+// 2x2 quad (fragment shaders; F = Float<N>, N a multiple of 4).
 template <detail::tex::Coord C>
 Vec4<detail::tex::LaneOf<C>> sample(const Texture& tex, const Sampler& smp, const C& coords,
                                     const FragmentInput<detail::tex::LaneOf<C>>& in) {
   using T = detail::tex::CoordTraits<C>;
   const auto c = T::pad(coords);
   const auto dx = detail::tex::dFdx3(in, c, T::kDims), dy = detail::tex::dFdy3(in, c, T::kDims);
-  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, T::kDims, c, &dx, &dy, nullptr, nullptr, "sample");
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, T::kDims, c, &dx, &dy, nullptr, nullptr,
+                                                         "sample");
 }
 
 // Explicit gradients of the coordinates along window x and y (GLSL textureGrad).
 template <detail::tex::Coord C>
-Vec4<detail::tex::LaneOf<C>> sampleGrad(const Texture& tex, const Sampler& smp, const C& coords, const C& dPdx,
-                                        const C& dPdy) {
+Vec4<detail::tex::LaneOf<C>> sampleGrad(const Texture& tex, const Sampler& smp, const C& coords,
+                                        const C& dPdx, const C& dPdy) {
   using T = detail::tex::CoordTraits<C>;
   const auto dx = T::pad(dPdx), dy = T::pad(dPdy);
-  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, T::kDims, T::pad(coords), &dx, &dy, nullptr, nullptr, "sampleGrad");
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, T::kDims, T::pad(coords), &dx, &dy,
+                                                         nullptr, nullptr, "sampleGrad");
 }
 template <detail::tex::Coord C>
 Vec4<detail::tex::LaneOf<C>> sample(const Texture& tex, const Sampler& smp, const C& coords, const C& dPdx,
@@ -513,21 +531,27 @@ Vec4<detail::tex::LaneOf<C>> sampleLevel(const Texture& tex, const Sampler& smp,
                                                          &lod, nullptr, "sampleLevel");
 }
 
-// ---- depth comparison: the filtered 0 / 1 results ----------------------------------------------------------
+// ---- depth comparison: the filtered 0 / 1 results
+// ----------------------------------------------------------
 template <detail::tex::Coord C>
 detail::tex::LaneOf<C> sampleCompare(const Texture& tex, const Sampler& smp, const C& coords,
-                                     detail::tex::LaneOf<C> ref, const FragmentInput<detail::tex::LaneOf<C>>& in) {
+                                     detail::tex::LaneOf<C> ref,
+                                     const FragmentInput<detail::tex::LaneOf<C>>& in) {
   using T = detail::tex::CoordTraits<C>;
   const auto c = T::pad(coords);
   const auto dx = detail::tex::dFdx3(in, c, T::kDims), dy = detail::tex::dFdy3(in, c, T::kDims);
-  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, T::kDims, c, &dx, &dy, nullptr, &ref, "sampleCompare").x;
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, T::kDims, c, &dx, &dy, nullptr, &ref,
+                                                         "sampleCompare")
+      .x;
 }
 template <detail::tex::Coord C>
 detail::tex::LaneOf<C> sampleCompareGrad(const Texture& tex, const Sampler& smp, const C& coords,
                                          detail::tex::LaneOf<C> ref, const C& dPdx, const C& dPdy) {
   using T = detail::tex::CoordTraits<C>;
   const auto dx = T::pad(dPdx), dy = T::pad(dPdy);
-  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, T::kDims, T::pad(coords), &dx, &dy, nullptr, &ref, "sampleCompareGrad").x;
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, T::kDims, T::pad(coords), &dx, &dy,
+                                                         nullptr, &ref, "sampleCompareGrad")
+      .x;
 }
 template <detail::tex::Coord C>
 detail::tex::LaneOf<C> sampleCompareLevel(const Texture& tex, const Sampler& smp, const C& coords,
@@ -538,10 +562,10 @@ detail::tex::LaneOf<C> sampleCompareLevel(const Texture& tex, const Sampler& smp
       .x;
 }
 
-// ---- unfiltered access -----------------------------------------------------------------------------------------
-// Texel (x, y, z) of `level` (z: 3D slice, array layer or cube face), decoded; (0, 0, 0, 0) in any lane
-// whose level or coordinates are out of range. I is int32_t or simd::Int<N>; the result's lanes are
-// float or simd::Float<N>.
+// ---- unfiltered access
+// ----------------------------------------------------------------------------------------- Texel (x, y, z)
+// of `level` (z: 3D slice, array layer or cube face), decoded; (0, 0, 0, 0) in any lane whose level or
+// coordinates are out of range. I is int32_t or simd::Int<N>; the result's lanes are float or simd::Float<N>.
 namespace detail::tex {
 template <class I>
 Vec4<typename FloatOfInt<I>::type> fetch(const Texture& tex, const Vec3<I>& p, const I& level) {
@@ -555,9 +579,14 @@ Vec4<typename FloatOfInt<I>::type> fetch(const Texture& tex, const Vec3<I>& p, c
       const int x = get(p.x, i), y = get(p.y, i), z = get(p.z, i);
       const int zCount = tex.type() == TextureType::Tex3D ? lv.depth : tex.layers();
       if (x >= 0 && x < lv.width && y >= 0 && y < lv.height && z >= 0 && z < zCount) {
-        v = texel::decode(tex.format(), tex.data() + lv.offset + size_t(z) * lv.sliceBytes +
-                                            size_t(y) * lv.rowBytes +
-                                            size_t(x) * size_t(tex.formatInfo().bytesPerTexel));
+        if (tex.compressed()) {
+          v = texel::decodeBlockTexel(tex.format(), tex.data() + lv.offset + size_t(z) * lv.sliceBytes,
+                                      lv.rowBytes, x, y);
+        } else {
+          v = texel::decode(tex.format(), tex.data() + lv.offset + size_t(z) * lv.sliceBytes +
+                                              size_t(y) * lv.rowBytes +
+                                              size_t(x) * size_t(tex.formatInfo().bytesPerTexel));
+        }
       }
     }
     put(out.x, i, v.x);
@@ -582,9 +611,10 @@ Vec4<typename detail::tex::FloatOfInt<I>::type> texelFetch(const Texture& tex, c
   return detail::tex::fetch(tex, Vec3<I>(p.x, p.y, I(0)), I(level));
 }
 template <class I>
-  requires std::same_as<I, int32_t> || std::same_as<I, simd::Int<1>> || std::same_as<I, simd::Int<4>> ||
-           std::same_as<I, simd::Int<8>> || std::same_as<I, simd::Int<16>>
-Vec4<typename detail::tex::FloatOfInt<I>::type> texelFetch(const Texture& tex, I x, std::type_identity_t<I> level) {
+requires std::same_as<I, int32_t> || std::same_as<I, simd::Int<1>> || std::same_as<I, simd::Int<4>> ||
+    std::same_as<I, simd::Int<8>> || std::same_as<I, simd::Int<16>>
+        Vec4<typename detail::tex::FloatOfInt<I>::type> texelFetch(const Texture& tex, I x,
+                                                                   std::type_identity_t<I> level) {
   detail::tex::checkCoordinates(tex, 1, "texelFetch");
   return detail::tex::fetch(tex, Vec3<I>(x, I(0), I(0)), I(level));
 }

@@ -20,7 +20,8 @@ enum class MipFilter : uint8_t { None, Nearest, Linear };
 enum class AddressMode : uint8_t { Repeat, MirroredRepeat, ClampToEdge, ClampToBorder, MirrorClampToEdge };
 
 constexpr float kMaxSamplerAnisotropy = 16.0f;
-constexpr float kMaxLodBias = 16.0f;  // |lodBias| limit, and the clamp of the total bias (GL MAX_TEXTURE_LOD_BIAS)
+constexpr float kMaxLodBias =
+    16.0f;  // |lodBias| limit, and the clamp of the total bias (GL MAX_TEXTURE_LOD_BIAS)
 
 struct Sampler {
   Filter minFilter = Filter::Nearest;
@@ -45,8 +46,8 @@ struct Sampler {
   void validate() const;
 
   // Common setups.
-  static Sampler nearest(AddressMode mode = AddressMode::Repeat);  // no mipmaps, NEAREST
-  static Sampler bilinear(AddressMode mode = AddressMode::Repeat); // no mipmaps, LINEAR
+  static Sampler nearest(AddressMode mode = AddressMode::Repeat);   // no mipmaps, NEAREST
+  static Sampler bilinear(AddressMode mode = AddressMode::Repeat);  // no mipmaps, LINEAR
   static Sampler trilinear(AddressMode mode = AddressMode::Repeat, float maxAnisotropy = 1.0f);
 };
 

@@ -14,6 +14,13 @@
 // and kMaxTextureBytes (1 GiB) for all levels together. Bad arguments (sizes < 1, a cube that is not
 // square, a depth format for a 3D texture, a level count above the full chain) throw InvalidArgument
 // naming the field.
+//
+// Block-compressed formats (BC1/BC2/BC3, format.hpp): only 2D, cube and 2D-array textures (1D and 3D
+// throw InvalidArgument). A level's layer is ceil(w / 4) x ceil(h / 4) blocks, block rows top to bottom
+// (the layout of compressed.hpp and of a DDS file), so rowBytes is the bytes of one row of blocks. The
+// levels must be supplied by upload() (or fromCompressed()): generateMipmaps() and setTexel() throw
+// Unsupported. Sampling decodes only the texels it reads, as the same levels stored as RGBA8_UNorm
+// (SRGB8_A8 for the _SRGB formats) would sample.
 #pragma once
 
 #include <cstddef>
@@ -22,6 +29,7 @@
 #include <vector>
 
 #include <tessera/math/vec.hpp>
+#include <tessera/texture/compressed.hpp>
 #include <tessera/texture/format.hpp>
 
 namespace tessera {
@@ -30,11 +38,11 @@ enum class TextureType : uint8_t { Tex1D, Tex2D, Tex3D, Cube, Tex2DArray };
 // Cube faces, as layers 0..5 of a cube texture (GL_TEXTURE_CUBE_MAP_POSITIVE_X + i, Vulkan's order).
 enum class CubeFace : uint8_t { PositiveX, NegativeX, PositiveY, NegativeY, PositiveZ, NegativeZ };
 
-constexpr int kMaxTextureSize = 16384;    // per side, 1D / 2D / cube / 2D array
-constexpr int kMaxTexture3DSize = 2048;   // per side, 3D
-constexpr int kMaxTextureLayers = 2048;   // 2D array layers
+constexpr int kMaxTextureSize = 16384;                  // per side, 1D / 2D / cube / 2D array
+constexpr int kMaxTexture3DSize = 2048;                 // per side, 3D
+constexpr int kMaxTextureLayers = 2048;                 // 2D array layers
 constexpr int64_t kMaxTextureBytes = int64_t{1} << 30;  // all levels, all layers
-constexpr int kMaxTextureLevels = 15;     // log2(16384) + 1
+constexpr int kMaxTextureLevels = 15;                   // log2(16384) + 1
 
 const char* toString(TextureType type);
 
@@ -68,8 +76,8 @@ struct TextureDesc {
 struct TextureLevel {
   int width = 0, height = 0, depth = 0;
   size_t offset = 0;      // bytes from data() to the level's first texel
-  size_t rowBytes = 0;    // width * bytesPerTexel
-  size_t sliceBytes = 0;  // rowBytes * height
+  size_t rowBytes = 0;    // width * bytesPerTexel; BC formats: ceil(width / 4) * blockBytes (a block row)
+  size_t sliceBytes = 0;  // rowBytes * height; BC formats: rowBytes * ceil(height / 4)
   size_t layerBytes = 0;  // sliceBytes * depth
 };
 
@@ -82,6 +90,10 @@ class Texture {
   static Texture make3D(TextureFormat format, int width, int height, int depth, int levels = 1);
   static Texture makeCube(TextureFormat format, int size, int levels = 1);
   static Texture make2DArray(TextureFormat format, int width, int height, int layers, int levels = 1);
+  // A 2D texture holding `image`'s blocks as they are (every level, no decoding): format BCn_SRGB when
+  // image.srgb(), else BCn_UNorm. Block row 0 is texture row 0, t = 0 (Direct3D's convention, as
+  // toTexture). Throws InvalidArgument for an empty image and what the constructor throws.
+  static Texture fromCompressed(const CompressedImage& image);
 
   // floor(log2(max(width, height, depth))) + 1.
   static int fullMipCount(int width, int height = 1, int depth = 1);
@@ -102,22 +114,31 @@ class Texture {
   const TextureLevel& levelUnchecked(int level) const { return levels_[size_t(level)]; }
   const uint8_t* data() const { return data_.data(); }
   size_t sizeBytes() const { return data_.size(); }
+  bool compressed() const { return info_->compressed; }
+  // Bytes the same levels and layers take as RGBA8 (4 per texel, no padding), and sizeBytes() against
+  // it: 1 for RGBA8, 8 for BC1 and 4 for BC2 / BC3 when every level's sides are multiples of 4 (less
+  // when padding blocks are stored).
+  size_t rgba8Bytes() const;
+  double storageRatioVsRgba8() const;
 
   // Copies a whole level (every layer / face / slice: layerBytes * layers() bytes), or one layer of it
   // (a cube face, an array layer, or for 3D the slice z = layer). Throws OutOfRange for a bad level or
   // layer and Mismatch when `bytes` is not the exact size.
   void upload(int level, const void* data, size_t bytes);
   void upload(int level, int layer, const void* data, size_t bytes);
-  template <class T> void upload(int level, std::span<const T> data) { upload(level, data.data(), data.size_bytes()); }
+  template <class T> void upload(int level, std::span<const T> data) {
+    upload(level, data.data(), data.size_bytes());
+  }
   std::span<const uint8_t> levelData(int level) const;
   std::span<uint8_t> levelData(int level);
 
   // One texel, decoded / encoded as format.hpp says; z is the layer, face or 3D slice. OutOfRange
-  // outside the level.
+  // outside the level. setTexel on a BC format throws Unsupported.
   Vec4f texel(int level, int x, int y = 0, int z = 0) const;
   void setTexel(int level, int x, int y, int z, const Vec4f& value);
 
-  // Fills levels 1..levels()-1 from level 0 (see MipmapFilter).
+  // Fills levels 1..levels()-1 from level 0 (see MipmapFilter). BC formats throw Unsupported: their
+  // levels must be supplied (as in DDS files).
   void generateMipmaps(MipmapFilter filter = MipmapFilter::Box);
 
  private:

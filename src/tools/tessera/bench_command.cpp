@@ -61,7 +61,7 @@ bool parseSize(const std::string& text, int& width, int& height) {
 
 // Why a workload of WORKLOADS.md is not available here, or "" when the name is not one of them.
 const char* missingReason(const std::string& id) {
-  if (id == "W5") return "needs texturing, a shadow map and 4x MSAA, not implemented yet";
+  if (id == "W5") return "needs a shadow map and 4x MSAA, not implemented yet (issue 3)";
   return "";
 }
 
