@@ -1,7 +1,5 @@
 // `tessera bench` as a user runs it: the built binary (TESSERA_CLI_PATH), its JSON line, its PNG output
 // and its exit codes.
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +10,8 @@
 #include <tessera/image/image.hpp>
 #include <tessera/image/png.hpp>
 
+#include "cli_test_util.hpp"
+
 namespace {
 
 struct RunResult {
@@ -20,16 +20,8 @@ struct RunResult {
 };
 
 RunResult run(const std::string& args) {
-  const std::string command = std::string("'") + TESSERA_CLI_PATH + "' " + args;
-  RunResult result;
-  std::FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  char buffer[4096];
-  size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.out.append(buffer, n);
-  const int status = pclose(pipe);
-  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  const tessera::test::CliResult r = tessera::test::runCli(args);
+  return {r.exitCode, r.output};
 }
 
 // The raw text of `"key":value` in a flat JSON object (a string keeps its quotes); "" when absent.

@@ -1,6 +1,5 @@
 // `tessera diff`, run as a program: exit codes 0 (within thresholds),
 // 1 (a threshold exceeded, and which), 2 (bad input), and what it prints.
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -13,45 +12,19 @@
 #include <tessera/image/image.hpp>
 #include <tessera/image/png.hpp>
 
-#ifndef TESSERA_CLI_PATH
-#error "TESSERA_CLI_PATH must name the built tessera program"
-#endif
+#include "cli_test_util.hpp"
 
 namespace tessera {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int exitCode = -1;
-  std::string output;  // stdout and stderr together
-};
+using test::contains;
+using test::shellQuote;
+using RunResult = test::CliResult;
 
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-RunResult run(const std::string& args) {
-  const std::string command = quote(TESSERA_CLI_PATH) + " " + args + " 2>&1";
-  RunResult result;
-  std::FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) {
-    ADD_FAILURE() << "popen failed: " << command;
-    return result;
-  }
-  char buffer[4096];
-  size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
-  const int status = ::pclose(pipe);
-  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return result;
-}
-
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
+// Runs `tessera <args>`, capturing stdout and stderr together.
+RunResult run(const std::string& args) { return test::runCli(args + " 2>&1"); }
 
 class CliDiffTest : public ::testing::Test {
  protected:
@@ -76,7 +49,7 @@ class CliDiffTest : public ::testing::Test {
 
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   std::string diffArgs(const std::string& a, const std::string& b, const std::string& options = "") const {
-    return "diff " + quote(path(a)) + " " + quote(path(b)) + (options.empty() ? "" : " " + options);
+    return "diff " + shellQuote(path(a)) + " " + shellQuote(path(b)) + (options.empty() ? "" : " " + options);
   }
 
   fs::path dir_;
@@ -138,7 +111,7 @@ TEST_F(CliDiffTest, EveryExceededThresholdIsPrinted) {
 }
 
 TEST_F(CliDiffTest, HeatMapIsWritten) {
-  const RunResult r = run(diffArgs("a.png", "b.png", "--heatmap " + quote(path("heat.png"))));
+  const RunResult r = run(diffArgs("a.png", "b.png", "--heatmap " + shellQuote(path("heat.png"))));
   EXPECT_EQ(r.exitCode, 0) << r.output;
   const Image8 heat = readPng(path("heat.png"));
   ASSERT_EQ(heat.width, 2);
@@ -171,7 +144,7 @@ TEST_F(CliDiffTest, BadOptionValuesExitTwo) {
   EXPECT_EQ(run(diffArgs("a.png", "b.png", "--max-error 300")).exitCode, 2);
   EXPECT_EQ(run(diffArgs("a.png", "b.png", "--max-fraction 1.5")).exitCode, 2);
   EXPECT_EQ(run(diffArgs("a.png", "b.png", "--min-psnr lots")).exitCode, 2);
-  EXPECT_EQ(run("diff " + quote(path("a.png"))).exitCode, 2);  // second image missing
+  EXPECT_EQ(run("diff " + shellQuote(path("a.png"))).exitCode, 2);  // second image missing
 }
 
 }  // namespace

@@ -1,6 +1,5 @@
 // `tessera render`, run as a program: it writes a readable PNG of the requested size (1280x720 demo.png
 // by default), exits 2 and writes nothing for a bad --size or a scene file, and --stats prints counters.
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -12,46 +11,21 @@
 #include <tessera/image/image.hpp>
 #include <tessera/image/png.hpp>
 
-#ifndef TESSERA_CLI_PATH
-#error "TESSERA_CLI_PATH must name the built tessera program"
-#endif
+#include "cli_test_util.hpp"
 
 namespace tessera {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int exitCode = -1;
-  std::string output;  // stdout and stderr together
-};
+using test::contains;
+using RunResult = test::CliResult;
 
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+std::string quote(const std::string& s) { return test::shellQuote(s); }
 
-// Runs `tessera <args>` in `dir`.
+// Runs `tessera <args>` in `dir`, capturing stdout and stderr together.
 RunResult run(const fs::path& dir, const std::string& args) {
-  const std::string command =
-      "cd " + quote(dir.string()) + " && " + quote(TESSERA_CLI_PATH) + " " + args + " 2>&1";
-  RunResult result;
-  std::FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) {
-    ADD_FAILURE() << "popen failed: " << command;
-    return result;
-  }
-  char buffer[4096];
-  size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
-  const int status = ::pclose(pipe);
-  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return result;
-}
-
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
+  return test::runCli(args + " 2>&1", dir.string());
 }
 
 class CliRenderTest : public ::testing::Test {

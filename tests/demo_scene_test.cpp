@@ -1,6 +1,7 @@
 // The demo meshes (closed, outward counter-clockwise, unit normals) and the demo scene: deterministic,
-// and each feature it shows (depth test, blending with depth writes off, near-plane clipping, the sky)
-// visible at known pixels, so that a pipeline regression changes a checked value.
+// and each feature it shows (depth test, blending with depth writes off, near-plane clipping, the sky,
+// the mip-mapped floor texture, the light-mapped wall) visible at known pixels, so that a pipeline regression
+// changes a checked value.
 #include "demo/demo_scene.hpp"
 
 #include <algorithm>
@@ -208,6 +209,62 @@ TEST_F(DemoSceneTest, NearPlaneCutsTheSlabOpen) {
   const auto floor = full_->rgba(probes_.floor);
   EXPECT_LT(std::abs(floor[0] - floor[2]), 60) << "the slab's top should be grey: " << show(floor);
   EXPECT_GT(full_->stats.primitivesClipped, 0u);
+}
+
+// Variance of the pixels' luminance (0.3 R + 0.59 G + 0.11 B, display bytes) over [min, max).
+double lumaVariance(const Rendered& r, Vec2i min, Vec2i max) {
+  double sum = 0.0, sum2 = 0.0;
+  int n = 0;
+  for (int y = min.y; y < max.y; ++y) {
+    for (int x = min.x; x < max.x; ++x) {
+      const auto c = r.rgba({x, y});
+      const double l = 0.3 * c[0] + 0.59 * c[1] + 0.11 * c[2];
+      sum += l;
+      sum2 += l * l;
+      ++n;
+    }
+  }
+  EXPECT_GT(n, 20) << "band too small";
+  const double mean = sum / n;
+  return sum2 / n - mean * mean;
+}
+
+// The floor is a mip-mapped tile texture sampled trilinearly with anisotropy: far away, where many
+// texels fall in a pixel, it is smooth, while the same band sampled from level 0 alone aliases into
+// noise; close by, the tiles' detail shows.
+TEST_F(DemoSceneTest, DistantFloorIsFilteredNotAliased) {
+  ASSERT_LT(probes_.farFloorMin.y + 2, probes_.farFloorMax.y);
+  const Rendered unfiltered(DemoSceneParts{true, true, false, false});
+  const double far = lumaVariance(*opaqueOnly_, probes_.farFloorMin, probes_.farFloorMax);
+  const double farAliased = lumaVariance(unfiltered, probes_.farFloorMin, probes_.farFloorMax);
+  const double near = lumaVariance(*opaqueOnly_, probes_.nearFloorMin, probes_.nearFloorMax);
+  EXPECT_LT(far * 4.0, farAliased) << "far floor variance " << far << " filtered, " << farAliased
+                                   << " from level 0 only";
+  EXPECT_LT(far * 4.0, near) << "far floor variance " << far << ", near floor " << near;
+  EXPECT_GT(near, 40.0) << "the near floor shows no texture";
+}
+
+// The brick wall's diffuse light is its baked light map (combine::modulate2x): the lamp's spot is much
+// brighter than the shadowed end, though both are the same bricks under the same (unused) sun.
+TEST_F(DemoSceneTest, LightMappedWallShowsItsLightMap) {
+  const auto luma = [&](Vec2i p) {
+    double sum = 0.0;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const auto c = full_->rgba({p.x + dx, p.y + dy});
+        sum += 0.3 * c[0] + 0.59 * c[1] + 0.11 * c[2];
+      }
+    }
+    return sum / 9.0;
+  };
+  const double bright = luma(probes_.lightMapBright), dark = luma(probes_.lightMapDark);
+  EXPECT_GT(bright, dark + 50.0) << "spot " << bright << ", shadow " << dark;
+  // On the wall, in front of the sky: depth was written at both.
+  EXPECT_LT(full_->depth.depth(probes_.lightMapBright.x, probes_.lightMapBright.y), 1.0f);
+  EXPECT_LT(full_->depth.depth(probes_.lightMapDark.x, probes_.lightMapDark.y), 1.0f);
+  // Warm lamplight: red above blue in the spot.
+  const auto spot = full_->rgba(probes_.lightMapBright);
+  EXPECT_GT(spot[0], spot[2] + 20) << show(spot);
 }
 
 TEST_F(DemoSceneTest, ReportsStatistics) {

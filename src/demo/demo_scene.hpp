@@ -3,13 +3,18 @@
 // A low camera looks over a large tiled slab that reaches past the camera, so
 // the near plane cuts through it: the band at the bottom of the image is the
 // slab's inside (its back faces, drawn as a hatched cross-section), which only
-// shows where clipping opened the slab. On the slab stand opaque spheres, boxes
-// and a torus, lit per pixel (Blinn-Phong, a directional sun and a warm point
-// light, hemisphere ambient, soft sphere shadows and contact occlusion), and
-// three translucent objects drawn after them, back to front, blended with depth
-// test on and depth writes off. The sky is a gradient drawn as a full-screen
-// triangle. Everything is deterministic: the same target size gives the same
-// bits every time.
+// shows where clipping opened the slab. The slab's top is a mip-mapped 2D
+// texture of stone tiles built in code, sampled trilinearly with 16x anisotropy
+// (the LOD from the fragment quad's derivatives), so it stays smooth out to the
+// horizon. On the slab stand opaque spheres, boxes and a torus, lit per pixel
+// (Blinn-Phong, a directional sun and a warm point light, hemisphere ambient,
+// soft sphere shadows and contact occlusion), and a brick wall whose diffuse
+// light is a baked light map (a soft warm spot, a shadow gradient) combined
+// with its brick texture by combine::modulate2x. Three translucent objects are
+// drawn after them, back to front, blended with depth test on and depth writes
+// off. The sky is a gradient drawn as a full-screen triangle. The textures are
+// built once, on first use. Everything is deterministic: the same target size
+// gives the same bits every time.
 #pragma once
 
 #include <tessera/math/vec.hpp>

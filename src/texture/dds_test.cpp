@@ -13,6 +13,8 @@
 
 #include <tessera/core/error.hpp>
 #include <tessera/texture/dds.hpp>
+#include <tessera/texture/sample.hpp>
+#include <tessera/texture/sampler.hpp>
 #include <tessera/texture/texture.hpp>
 
 namespace tessera {
@@ -121,6 +123,64 @@ TEST(Dds, Dxt1WithMipChain) {
   const Texture tex = toTexture(t);
   EXPECT_EQ(tex.levels(), 4);
   EXPECT_EQ(tex.width(1), 4);
+  EXPECT_EQ(tex.format(), TextureFormat::BC1_UNorm);  // kept compressed
+  EXPECT_EQ(tex.sizeBytes(), 56u);
+  EXPECT_EQ(0, std::memcmp(tex.data(), file.data() + 128, 56));
+}
+
+TEST(Dds, BcFilesLoadAsCompressedTexturesAndSampleAsDecoded) {
+  const struct {
+    uint32_t dxgi;
+    TextureFormat format;
+    TextureFormat decoded;
+  } cases[] = {{71, TextureFormat::BC1_UNorm, TextureFormat::RGBA8_UNorm},
+               {78, TextureFormat::BC3_SRGB, TextureFormat::SRGB8_A8},
+               {77, TextureFormat::BC3_UNorm, TextureFormat::RGBA8_UNorm}};
+  for (const auto& c : cases) {
+    const BcFormat bc = c.format == TextureFormat::BC1_UNorm ? BcFormat::Bc1 : BcFormat::Bc3;
+    PixelFormat pf;
+    pf.fourCc = cc("DX10");
+    Bytes b = header(16, 8, 5, pf);  // 16x8, 8x4, 4x2, 2x1, 1x1: 8 + 2 + 1 + 1 + 1 blocks
+    const Bytes ext = dx10(c.dxgi);
+    b.insert(b.end(), ext.begin(), ext.end());
+    const size_t payload = b.size();
+    uint32_t state = 12345u + c.dxgi;
+    for (int i = 0; i < 13 * bcBlockBytes(bc); ++i) {
+      state = state * 1664525u + 1013904223u;
+      b.push_back(static_cast<uint8_t>(state >> 24));
+    }
+    const DdsTexture t = decode(b);
+    const Texture tex = toTexture(t);
+    ASSERT_EQ(tex.format(), c.format) << c.dxgi;
+    ASSERT_TRUE(tex.compressed());
+    ASSERT_EQ(tex.levels(), 5);
+    EXPECT_EQ(tex.sizeBytes(), 13u * static_cast<size_t>(bcBlockBytes(bc)));
+    EXPECT_EQ(0, std::memcmp(tex.data(), b.data() + payload, tex.sizeBytes()));
+    const Texture ref = toTexture(t.blocks);  // every level decompressed to RGBA8
+    ASSERT_EQ(ref.format(), c.decoded);
+    for (const Sampler& smp : {Sampler::nearest(), Sampler::trilinear(AddressMode::ClampToEdge)}) {
+      for (int i = 0; i < 64; ++i) {
+        const Vec2f p(static_cast<float>(i % 8) / 7.3f, static_cast<float>(i / 8) / 6.9f);
+        const float lod = static_cast<float>(i % 5) * 0.7f;
+        const Vec4f a = sampleLevel(tex, smp, p, lod), e = sampleLevel(ref, smp, p, lod);
+        ASSERT_EQ(0, std::memcmp(&a, &e, sizeof a)) << c.dxgi << " " << i;
+      }
+    }
+    for (int l = 0; l < 5; ++l) {
+      for (int y = 0; y < tex.height(l); ++y) {
+        for (int x = 0; x < tex.width(l); ++x) {
+          const Rgba8 want = t.blocks.texel(x, y, l);
+          const Vec4f v = texelFetch(tex, Vec2<int32_t>(x, y), l);
+          ASSERT_EQ(v.w, static_cast<float>(want[3]) / 255.0f);
+          if (c.decoded == TextureFormat::RGBA8_UNorm)
+            ASSERT_EQ(v.x, static_cast<float>(want[0]) / 255.0f);
+          else
+            ASSERT_EQ(v.x, texel::kSrgbToLinear[want[0]]);
+        }
+      }
+    }
+    EXPECT_THROW(Texture(tex).generateMipmaps(), Error);
+  }
 }
 
 TEST(Dds, FourCcAndDx10Formats) {

@@ -9,11 +9,16 @@ namespace tessera {
 
 namespace {
 constexpr TextureFormatInfo kInfos[kTextureFormatCount] = {
-    {"R8_UNorm", 1, 1, false, false, true, false, 0},    {"RG8_UNorm", 2, 2, false, false, true, false, 0},
-    {"RGBA8_UNorm", 4, 4, false, false, true, false, 0}, {"SRGB8_A8", 4, 4, true, false, true, false, 0},
-    {"R16_Float", 2, 1, false, false, false, false, 0},  {"RGBA16_Float", 8, 4, false, false, false, false, 0},
-    {"R32_Float", 4, 1, false, false, false, false, 0},  {"RGBA32_Float", 16, 4, false, false, false, false, 0},
-    {"D16_UNorm", 2, 1, false, true, false, false, 0},   {"D24_UNorm", 4, 1, false, true, false, false, 0},
+    {"R8_UNorm", 1, 1, false, false, true, false, 0},
+    {"RG8_UNorm", 2, 2, false, false, true, false, 0},
+    {"RGBA8_UNorm", 4, 4, false, false, true, false, 0},
+    {"SRGB8_A8", 4, 4, true, false, true, false, 0},
+    {"R16_Float", 2, 1, false, false, false, false, 0},
+    {"RGBA16_Float", 8, 4, false, false, false, false, 0},
+    {"R32_Float", 4, 1, false, false, false, false, 0},
+    {"RGBA32_Float", 16, 4, false, false, false, false, 0},
+    {"D16_UNorm", 2, 1, false, true, false, false, 0},
+    {"D24_UNorm", 4, 1, false, true, false, false, 0},
     {"D32_Float", 4, 1, false, true, false, false, 0},
     {"BC1_UNorm", 0, 4, false, false, false, true, 8},
     {"BC1_SRGB", 0, 4, true, false, false, true, 8},

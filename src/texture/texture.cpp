@@ -178,12 +178,13 @@ Texture Texture::make2DArray(TextureFormat format, int width, int height, int la
 }
 
 Texture Texture::fromCompressed(const CompressedImage& image) {
-  if (image.empty()) throw Error(ErrorCode::InvalidArgument, "Texture::fromCompressed: empty CompressedImage");
-  Texture texture = make2D(textureFormatOf(image.format(), image.srgb()), image.width(0), image.height(0),
-                           image.levels());
+  if (image.empty())
+    throw Error(ErrorCode::InvalidArgument, "Texture::fromCompressed: empty CompressedImage");
+  Texture texture =
+      make2D(textureFormatOf(image.format(), image.srgb()), image.width(0), image.height(0), image.levels());
   for (int l = 0; l < image.levels(); ++l) {
-    texture.upload(l, image.levelData(l), CompressedImage::levelBytes(image.format(), image.width(l),
-                                                                      image.height(l)));
+    texture.upload(l, image.levelData(l),
+                   CompressedImage::levelBytes(image.format(), image.width(l), image.height(l)));
   }
   return texture;
 }

@@ -66,7 +66,9 @@ TEST(TextureFormat, SrgbTableIsTheExactEotf) {
     const double v = c / 255.0;
     const double exact = v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
     EXPECT_NEAR(texel::kSrgbToLinear[c], exact, 1e-7 * exact + 1e-12) << c;
-    if (c > 0) EXPECT_GT(texel::kSrgbToLinear[c], texel::kSrgbToLinear[c - 1]);
+    if (c > 0) {
+      EXPECT_GT(texel::kSrgbToLinear[c], texel::kSrgbToLinear[c - 1]);
+    }
   }
   EXPECT_NEAR(texel::kSrgbToLinear[188], 0.5029, 1e-4);
 }

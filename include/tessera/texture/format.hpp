@@ -167,7 +167,8 @@ inline Vec4f decode(TextureFormat format, const uint8_t* p) {
 // Texel (x, y) of a BC level whose block rows are `rowBytes` apart from `level` (its first block),
 // decoding only that texel of its block; the _SRGB formats read RGB through kSrgbToLinear. Fmt is one
 // of the BC formats.
-template <TextureFormat Fmt> inline Vec4f decodeBlockTexel(const uint8_t* level, size_t rowBytes, int x, int y) {
+template <TextureFormat Fmt>
+inline Vec4f decodeBlockTexel(const uint8_t* level, size_t rowBytes, int x, int y) {
   constexpr BcFormat bc = bcFormatOf(Fmt);
   constexpr bool srgb =
       Fmt == TextureFormat::BC1_SRGB || Fmt == TextureFormat::BC2_SRGB || Fmt == TextureFormat::BC3_SRGB;
