@@ -21,6 +21,8 @@
 #include <tessera/image/jpeg.hpp>
 #include <tessera/image/png.hpp>
 
+#include "image/file.hpp"
+
 namespace tessera {
 namespace {
 
@@ -173,12 +175,8 @@ Image8 decode(const uint8_t* data, size_t size, std::FILE* file, const std::stri
 }  // namespace
 
 Image8 readJpeg(const std::string& path) {
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) throw Error(ErrorCode::Io, path + ": cannot open for reading: " + std::strerror(errno));
-  struct Closer {
-    std::FILE* f;
-    ~Closer() { std::fclose(f); }
-  } closer{file};
+  const image::FileHandle handle = image::openForReading(path);
+  std::FILE* file = handle.get();
   return decode(nullptr, 0, file, path);
 }
 

@@ -23,6 +23,8 @@
 #include <tessera/core/error.hpp>
 #include <tessera/image/png.hpp>
 
+#include "image/file.hpp"
+
 namespace tessera {
 namespace {
 
@@ -256,13 +258,9 @@ void openTemp(WriteState& s, const std::string& path) {
 
 Image8 readPng(const std::string& path) {
   ReadState s;
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) throw Error(ErrorCode::Io, path + ": cannot open for reading: " + std::strerror(errno));
   // Closed on every path out; declared after s so that it closes before libpng's structs go.
-  struct Closer {
-    std::FILE* f;
-    ~Closer() { std::fclose(f); }
-  } closer{file};
+  const image::FileHandle handle = image::openForReading(path);
+  std::FILE* file = handle.get();
   s.source.file = file;
   return decode(s, path);
 }

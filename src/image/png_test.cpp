@@ -22,6 +22,8 @@
 #include <tessera/image/image.hpp>
 #include <tessera/image/png.hpp>
 
+#include "error_test_util.hpp"
+
 namespace tessera {
 namespace {
 
@@ -129,16 +131,7 @@ class PngFileTest : public ::testing::Test {
 };
 
 // Expects `fn` to throw tessera::Error with `code` and a message containing every one of `parts`.
-template <class Fn> void expectError(Fn&& fn, ErrorCode code, const std::vector<std::string>& parts) {
-  try {
-    fn();
-    ADD_FAILURE() << "no tessera::Error thrown";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), code) << e.what();
-    for (const std::string& part : parts)
-      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-  }
-}
+using test::expectError;
 
 // ---- round trip and atomic writing ----------------------------------------------------------------------
 

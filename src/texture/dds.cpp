@@ -16,6 +16,8 @@
 #include <tessera/texture/dds.hpp>
 #include <tessera/texture/texture.hpp>
 
+#include "image/file.hpp"
+
 namespace tessera {
 namespace {
 
@@ -367,12 +369,8 @@ DdsTexture decodeDds(const uint8_t* data, size_t size, const std::string& name) 
 }
 
 DdsTexture readDds(const std::string& path) {
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) throw Error(ErrorCode::Io, path + ": cannot open for reading: " + std::strerror(errno));
-  struct Closer {
-    std::FILE* f;
-    ~Closer() { std::fclose(f); }
-  } closer{file};
+  const image::FileHandle handle = image::openForReading(path);
+  std::FILE* file = handle.get();
   struct stat st {};
   if (::fstat(::fileno(file), &st) != 0 || !S_ISREG(st.st_mode)) {
     throw Error(ErrorCode::Io, path + ": not a regular file");

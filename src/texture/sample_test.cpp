@@ -16,6 +16,8 @@
 #include <tessera/texture/sampler.hpp>
 #include <tessera/texture/texture.hpp>
 
+#include "error_test_util.hpp"
+
 namespace tessera {
 namespace {
 
@@ -45,15 +47,7 @@ float at(const Texture& t, const Sampler& s, float u, float v, float lod = 0.0f)
   return sampleLevel(t, s, Vec2f(u, v), lod).x;
 }
 
-template <class Fn> void expectError(Fn&& f, ErrorCode code, const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception; expected one naming '" << needle << "'";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), code) << e.what();
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
-}
+using test::expectError;
 
 // ---- filters
 // ------------------------------------------------------------------------------------------------

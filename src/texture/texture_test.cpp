@@ -11,6 +11,8 @@
 #include <tessera/texture/format.hpp>
 #include <tessera/texture/texture.hpp>
 
+#include "error_test_util.hpp"
+
 namespace tessera {
 namespace {
 
@@ -20,16 +22,7 @@ uint32_t bitsOf(float f) {
   return u;
 }
 
-// Expects `f` to throw tessera::Error with `code` and a message containing `needle`.
-template <class Fn> void expectError(Fn&& f, ErrorCode code, const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception; expected one naming '" << needle << "'";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), code) << e.what();
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
-}
+using test::expectError;
 
 TEST(TextureFormat, HalfFloatRoundTripsEveryValue) {
   for (uint32_t h = 0; h < 65536; ++h) {
