@@ -13,7 +13,12 @@ option(TESSERA_BUILD_TESTS "Build the test suite" ON)
 option(TESSERA_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 set(TESSERA_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
 
-add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra -Wpedantic -Wno-psabi)
+# The instruction set the build targets (docs/adr/0008-simd-build-target.md).
+# x86-64-v3 (AVX2, FMA, BMI2, POPCNT; every x86-64 CPU since 2013-2015) is the
+# default; "x86-64" is the portable fallback. With -ffp-contract=off no FMA is
+# formed from separate operations, so every target computes the same bits.
+set(TESSERA_ARCH "x86-64-v3" CACHE STRING "Target instruction set (-march): x86-64-v3, x86-64-v4, x86-64, native")
+add_compile_options(-march=${TESSERA_ARCH} -ffp-contract=off -fno-fast-math -Wall -Wextra -Wpedantic -Wno-psabi)
 if(TESSERA_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -62,6 +62,8 @@ class Workload {
   // Threads of the renderer (<= 0: TESSERA_THREADS, else the machine's); the image does not depend on it.
   void setThreads(int threads) { renderer_.setThreadCount(threads); }
   int threads() const { return renderer_.threadCount(); }
+  // The renderer, for choosing its path and lane width (tests, bench options).
+  Renderer& renderer() { return renderer_; }
   int width() const { return color_.width(); }
   int height() const { return color_.height(); }
 

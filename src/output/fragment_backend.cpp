@@ -5,6 +5,8 @@
 
 #include "output/blend.hpp"
 #include "output/depth_stencil.hpp"
+#include "output/rgba8_quad.hpp"
+#include "output/span_lanes.hpp"
 
 namespace tessera::output {
 
@@ -21,17 +23,34 @@ Vec4<FragmentLanes> clamp01(const Vec4<FragmentLanes>& c) {
 }  // namespace
 
 FragmentBackend::FragmentBackend(const Framebuffer& fb, const PipelineState& state, const ShaderSet& shaders,
-                                 float minDepth, float maxDepth, PipelineStats& stats)
-    : fb_(fb), state_(state), shaders_(shaders), stats_(stats), minDepth_(minDepth), maxDepth_(maxDepth) {
+                                 float minDepth, float maxDepth, PipelineStats& stats, bool fast)
+    : fb_(fb),
+      state_(state),
+      shaders_(shaders),
+      stats_(stats),
+      minDepth_(minDepth),
+      maxDepth_(maxDepth),
+      fast_(fast) {
   earlyTests_ = !shaders.table->mayDiscard && !shaders.table->writesDepth;
   const DepthStencilTarget* ds = fb.depthStencil;
   stencilActive_ = ds && state.stencil.enable && hasStencil(ds->format());
   depthStencilActive_ = ds && (state.depth.testEnable || stencilActive_);
+  hierarchicalZ_ = fast && ds && state.depth.testEnable && !stencilActive_ && earlyTests_;
   colorTargets_ = std::min<int>(int(fb.colors.size()), shaders.table->colorOutputs);
-  for (const ColorTarget* c : fb.colors) {
-    if (c) height_ = c->height();
+  spans_ = fast && !stencilActive_;
+  clearedColors_ = std::max(colorTargets_, 2);
+  for (int t = 0; t < colorTargets_; ++t) {
+    const ColorTarget* c = fb.colors[size_t(t)];
+    if (c && c->format() != ColorFormat::RGBA8_UNorm) spans_ = false;
   }
-  if (ds) height_ = ds->height();
+  for (const ColorTarget* c : fb.colors) {
+    if (c) width_ = c->width(), height_ = c->height();
+  }
+  if (ds) width_ = ds->width(), height_ = ds->height();
+}
+
+uint32_t FragmentBackend::depthWord(float z) const {
+  return fb_.depthStencil->encodeDepth(std::clamp(z, minDepth_, maxDepth_));
 }
 
 bool FragmentBackend::testDepthStencil(int x, int y, float z, bool frontFacing) {
@@ -56,8 +75,36 @@ bool FragmentBackend::testDepthStencil(int x, int y, float z, bool frontFacing) 
     }
   }
   if (stencil) *stencil = applyStencilOp(face.passOp, *stencil, face.reference, face.writeMask);
-  if (state_.depth.testEnable && state_.depth.writeEnable) *depth = incoming;
+  if (state_.depth.testEnable && state_.depth.writeEnable) {
+    *depth = incoming;
+    if (tracked_) tracked_->add(incoming);
+  }
   return true;
+}
+
+// testDepthStencil for the four lanes of a quad inside the target, without
+// stencil: the same encoding and comparison per lane. Returns the lanes of
+// `live` that pass.
+uint32_t FragmentBackend::testDepthQuad(int qx, int qy, FragmentLanes z, uint32_t live) {
+  DepthStencilTarget& ds = *fb_.depthStencil;
+  uint32_t* const row0 = ds.depthRow(qy) + qx;
+  uint32_t* const row1 = ds.depthRow(qy + 1) + qx;
+  uint32_t* const p[4] = {row0, row0 + 1, row1, row1 + 1};
+  uint32_t word[4];
+  for (int i = 0; i < 4; ++i) word[i] = ds.encodeDepth(z[i]);
+  uint32_t pass = 0;
+  const CompareOp op = state_.depth.compare;
+  for (int i = 0; i < 4; ++i) pass |= uint32_t(compare(op, word[i], *p[i])) << i;
+  pass &= live;
+  stats_.depthFailed += uint64_t(std::popcount(live & ~pass));
+  if (state_.depth.writeEnable) {
+    for (uint32_t m = pass; m; m &= m - 1) {
+      const int i = std::countr_zero(m);
+      *p[i] = word[i];
+      if (tracked_) tracked_->add(word[i]);
+    }
+  }
+  return pass;
 }
 
 void FragmentBackend::shadeQuad(int qx, int qy, uint32_t coverage, FragmentInput<FragmentLanes>& in,
@@ -71,12 +118,23 @@ void FragmentBackend::shadeQuad(int qx, int qy, uint32_t coverage, FragmentInput
   in.convention = state_.raster.convention;
   z = simd::clamp(z, FragmentLanes(minDepth_), FragmentLanes(maxDepth_));
 
+  // The quad's four pixels all lie in the targets (not at a right or bottom
+  // edge of odd size): the fast path's whole-quad loads and stores may run.
+  const bool quadFast = fast_ && qx + 1 < width_ && qy + 1 < height_;
+  const bool depthOnly = depthStencilActive_ && !stencilActive_;
+  auto test = [&](FragmentLanes depth, uint32_t lanes) {
+    if (!depthStencilActive_) return lanes;
+    if (quadFast && depthOnly) return testDepthQuad(qx, qy, depth, lanes);
+    for (uint32_t m = lanes; m; m &= m - 1) {
+      const int i = std::countr_zero(m);
+      if (!testDepthStencil(qx + kLaneX[i], qy + kLaneY[i], depth[i], in.frontFacing)) lanes &= ~(1u << i);
+    }
+    return lanes;
+  };
+
   uint32_t live = coverage;
   if (earlyTests_) {
-    for (uint32_t m = live; m; m &= m - 1) {
-      const int i = std::countr_zero(m);
-      if (!testDepthStencil(qx + kLaneX[i], qy + kLaneY[i], z[i], in.frontFacing)) live &= ~(1u << i);
-    }
+    live = test(z, live);
     if (!live) return;
   }
 
@@ -94,22 +152,46 @@ void FragmentBackend::shadeQuad(int qx, int qy, uint32_t coverage, FragmentInput
         shaders_.table->writesDepth
             ? simd::clamp(out.depth, FragmentLanes(minDepth_), FragmentLanes(maxDepth_))
             : z;
-    for (uint32_t m = live; m; m &= m - 1) {
-      const int i = std::countr_zero(m);
-      if (!testDepthStencil(qx + kLaneX[i], qy + kLaneY[i], fragDepth[i], in.frontFacing)) live &= ~(1u << i);
-    }
+    live = test(fragDepth, live);
   }
   if (!live) return;
   stats_.fragmentsPassed += uint64_t(std::popcount(live));
-  writeColors(qx, qy, live, out);
+  writeColors(qx, qy, live, out, quadFast);
 }
 
-void FragmentBackend::writeColors(int qx, int qy, uint32_t mask, const FragmentOutput<FragmentLanes>& out) {
+void FragmentBackend::writeColorsRgba8(ColorTarget& target, const BlendTargetState& b, int qx, int qy,
+                                       uint32_t mask, const Vec4<FragmentLanes>& src,
+                                       const Vec4<FragmentLanes>& src1) {
+  uint8_t* const row0 = reinterpret_cast<uint8_t*>(target.pixel(qx, qy));
+  uint8_t* const row1 = reinterpret_cast<uint8_t*>(target.pixel(qx, qy + 1));
+  const rgba8::Words4 old = rgba8::loadQuad(row0, row1);
+  Vec4<FragmentLanes> color = src;
+  if (b.enable) {
+    BlendSources<FragmentLanes> s;
+    s.src = clamp01(src);
+    s.src1 = clamp01(src1);
+    const Vec4f& k = state_.blend.constant;
+    s.constant = clamp01(Vec4<FragmentLanes>(k.x, k.y, k.z, k.w));
+    s.dst = {rgba8::channel(old, 0), rgba8::channel(old, 1), rgba8::channel(old, 2), rgba8::channel(old, 3)};
+    color = blend(b, s);
+  }
+  // Masked channels and lanes keep the stored bytes (what the reference path's
+  // read-convert-write of them gives back).
+  const rgba8::Words4 keep = ~(rgba8::laneWords(mask) & rgba8::channelBytes(b.writeMask));
+  rgba8::storeQuad(row0, row1, (rgba8::pack(color) & ~keep) | (old & keep));
+}
+
+void FragmentBackend::writeColors(int qx, int qy, uint32_t mask, const FragmentOutput<FragmentLanes>& out,
+                                  bool quadFast) {
   for (int t = 0; t < colorTargets_; ++t) {
     ColorTarget* target = fb_.colors[size_t(t)];
     if (!target) continue;
     const BlendTargetState& b = state_.blend.targets[size_t(t)];
     if (b.writeMask == 0) continue;
+    if (quadFast && target->format() == ColorFormat::RGBA8_UNorm) {
+      writeColorsRgba8(*target, b, qx, qy, mask, out.colors[size_t(t)], out.colors[1]);
+      continue;
+    }
     const bool normalized = isNormalized(target->format());
     Vec4<FragmentLanes> color = out.colors[size_t(t)];
     if (b.enable) {
@@ -147,5 +229,100 @@ void FragmentBackend::writeColors(int qx, int qy, uint32_t mask, const FragmentO
     }
   }
 }
+
+template <int N>
+void FragmentBackend::shadeSpan(int qx, int qy, uint32_t coverage, FragmentInput<Float<N>>& in, Float<N> z) {
+  using F = Float<N>;
+  using L = span::Lanes<N>;
+  const bool openGL = state_.raster.convention == Convention::OpenGL;
+  in.fragCoord.x = F(float(qx) + 0.5f) + L::offsetX();
+  const F yImage = F(float(qy) + 0.5f) + L::offsetY();
+  in.fragCoord.y = openGL ? F(float(height_)) - yImage : yImage;
+  in.convention = state_.raster.convention;
+  z = simd::clamp(z, F(minDepth_), F(maxDepth_));
+
+  auto test = [&](F depth, uint32_t lanes) -> uint32_t {
+    if (!depthStencilActive_) return lanes;
+    DepthStencilTarget& ds = *fb_.depthStencil;
+    uint32_t* const row0 = ds.depthRow(qy) + qx;
+    uint32_t* const row1 = ds.depthRow(qy + 1) + qx;
+    const typename L::Words stored = L::gather(row0, row1);
+    const typename L::Words word = span::depthWords<N>(ds, depth);
+    const uint32_t pass = span::compareWords<N>(state_.depth.compare, word, stored) & lanes;
+    stats_.depthFailed += uint64_t(std::popcount(lanes & ~pass));
+    if (state_.depth.writeEnable && pass) {
+      const typename L::Words written = L::select(pass, word, stored);
+      L::scatter(row0, row1, written);
+      if (tracked_) {
+        for (uint32_t m = pass; m; m &= m - 1) tracked_->add(word[std::countr_zero(m)]);
+      }
+    }
+    return pass;
+  };
+
+  uint32_t live = coverage;
+  if (earlyTests_) {
+    live = test(z, live);
+    if (!live) return;
+  }
+
+  // The reference path gives the shader a zeroed FragmentOutput; only the
+  // colours read below (those of bound targets, and colours[1] for dual-source
+  // blending) and the discard mask matter, so only they are reset.
+  FragmentOutput<F>& out = [this]() -> FragmentOutput<F>& {
+    if constexpr (N == 8) {
+      return out8_;
+    } else {
+      return out16_;
+    }
+  }();
+  for (int t = 0; t < clearedColors_; ++t) out.colors[size_t(t)] = Vec4<F>();
+  out.discarded = simd::MaskOf<F>();
+  out.depth = z;
+  if constexpr (N == 8) {
+    shaders_.table->fragment8(shaders_.fragmentShader, in, out);
+  } else {
+    shaders_.table->fragment16(shaders_.fragmentShader, in, out);
+  }
+  stats_.quadsShaded += uint64_t(span::quadsWithLanes<N>(live));
+  stats_.fragmentsShaded += uint64_t(std::popcount(live));
+
+  if (!earlyTests_) {
+    const uint32_t killed = live & simd::bits(out.discarded);
+    stats_.fragmentsDiscarded += uint64_t(std::popcount(killed));
+    live &= ~killed;
+    const F fragDepth = shaders_.table->writesDepth ? simd::clamp(out.depth, F(minDepth_), F(maxDepth_)) : z;
+    live = test(fragDepth, live);
+  }
+  if (!live) return;
+  stats_.fragmentsPassed += uint64_t(std::popcount(live));
+
+  for (int t = 0; t < colorTargets_; ++t) {
+    ColorTarget* target = fb_.colors[size_t(t)];
+    if (!target) continue;
+    const BlendTargetState& b = state_.blend.targets[size_t(t)];
+    if (b.writeMask == 0) continue;
+    uint32_t* const row0 = reinterpret_cast<uint32_t*>(target->pixel(qx, qy));
+    uint32_t* const row1 = reinterpret_cast<uint32_t*>(target->pixel(qx, qy + 1));
+    const typename L::Words old = L::gather(row0, row1);
+    Vec4<F> color = out.colors[size_t(t)];
+    if (b.enable) {
+      BlendSources<F> s;
+      s.src = span::clamp01(color);
+      s.src1 = span::clamp01(out.colors[1]);
+      const Vec4f& k = state_.blend.constant;
+      s.constant = span::clamp01(Vec4<F>(k.x, k.y, k.z, k.w));
+      s.dst = {span::channel<N>(old, 0), span::channel<N>(old, 1), span::channel<N>(old, 2),
+               span::channel<N>(old, 3)};
+      color = blend(b, s);
+    }
+    // Masked channels and lanes keep the stored bytes.
+    const typename L::Words keep = ~(L::laneWords(live) & rgba8::channelBytes(b.writeMask));
+    L::scatter(row0, row1, (span::pack<N>(color) & ~keep) | (old & keep));
+  }
+}
+
+template void FragmentBackend::shadeSpan<8>(int, int, uint32_t, FragmentInput<Float<8>>&, Float<8>);
+template void FragmentBackend::shadeSpan<16>(int, int, uint32_t, FragmentInput<Float<16>>&, Float<16>);
 
 }  // namespace tessera::output

@@ -4,6 +4,11 @@
 //
 // Early testing is used when the shader neither discards nor writes depth, as
 // then the result is the same as testing after shading (OpenGL 4.6, 14.9.4).
+//
+// Two paths, one arithmetic: the reference path tests and writes one pixel at
+// a time through the targets' generic accessors; the fast path does the
+// depth test of a whole quad and the RGBA8 colour conversion and blending in
+// SIMD lanes, with the same operations per lane, so the same bits.
 #pragma once
 
 #include <cstdint>
@@ -13,12 +18,14 @@
 #include <tessera/pipeline/state.hpp>
 #include <tessera/pipeline/stats.hpp>
 
+#include "output/hierarchical_z.hpp"
+
 namespace tessera::output {
 
 class FragmentBackend {
  public:
   FragmentBackend(const Framebuffer& fb, const PipelineState& state, const ShaderSet& shaders, float minDepth,
-                  float maxDepth, PipelineStats& stats);
+                  float maxDepth, PipelineStats& stats, bool fast = false);
 
   // Shades the quad whose top-left pixel is (qx, qy) in image space. Bits 0..3
   // of `coverage` are the covered lanes (quad lane order); `in` holds the
@@ -26,18 +33,51 @@ class FragmentBackend {
   // x/y, which this fills; `z` is the window depth per lane.
   void shadeQuad(int qx, int qy, uint32_t coverage, FragmentInput<FragmentLanes>& in, FragmentLanes z);
 
+  // The fast path's wide step: N / 4 quads side by side (N = 8 or 16), quad q
+  // with its top-left pixel at (qx + 2q, qy) and its lanes at 4q..4q+3 of
+  // `coverage`, `in` and `z`. Every pixel must lie in the targets, and
+  // spans() must be true: no stencil, every colour target RGBA8 (the
+  // configurations whose whole-vector loads and stores are written out).
+  bool spans() const { return spans_; }
+  template <int N> void shadeSpan(int qx, int qy, uint32_t coverage, FragmentInput<Float<N>>& in, Float<N> z);
+
+  int width() const { return width_; }
   int height() const { return height_; }
+
+  // Whether hierarchical Z may reject blocks for this draw: an early depth
+  // test without stencil (so that a rejected fragment has no side effect but
+  // the depth_failed count) against a depth target.
+  bool hierarchicalZ() const { return hierarchicalZ_; }
+  CompareOp depthCompare() const { return state_.depth.compare; }
+  // The stored word for window depth z after the clamp to the depth range.
+  uint32_t depthWord(float z) const;
+  // Counts fragments that hierarchical Z rejected as depth failures.
+  void rejectFragments(uint32_t count) { stats_.depthFailed += count; }
+  // While set, every depth word written is added to `w`.
+  void trackDepthWrites(BlockDepthWrites* w) { tracked_ = w; }
 
  private:
   bool testDepthStencil(int x, int y, float z, bool frontFacing);
-  void writeColors(int qx, int qy, uint32_t mask, const FragmentOutput<FragmentLanes>& out);
+  uint32_t testDepthQuad(int qx, int qy, FragmentLanes z, uint32_t live);
+  void writeColorsRgba8(ColorTarget& target, const BlendTargetState& b, int qx, int qy, uint32_t mask,
+                        const Vec4<FragmentLanes>& src, const Vec4<FragmentLanes>& src1);
+  void writeColors(int qx, int qy, uint32_t mask, const FragmentOutput<FragmentLanes>& out, bool quadFast);
 
   const Framebuffer& fb_;
   const PipelineState& state_;
   const ShaderSet& shaders_;
   PipelineStats& stats_;
   float minDepth_, maxDepth_;
-  int height_ = 0;
+  int width_ = 0, height_ = 0;
+  // The spans' shader outputs, kept so that each span clears only the colours
+  // it can read (a FragmentOutput is 2 KiB at 16 lanes).
+  FragmentOutput<Float<8>> out8_;
+  FragmentOutput<Float<16>> out16_;
+  int clearedColors_ = 0;
+  BlockDepthWrites* tracked_ = nullptr;
+  bool fast_ = false;
+  bool spans_ = false;
+  bool hierarchicalZ_ = false;
   bool earlyTests_ = true;
   bool depthStencilActive_ = false;
   bool stencilActive_ = false;

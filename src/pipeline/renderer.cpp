@@ -1,7 +1,8 @@
-// The reference path's draw loop: validation, then per instance vertex
-// shading (each vertex once, through a cache keyed by vertex number),
-// primitive assembly, clipping and rasterization, one primitive at a time in
-// submission order.
+// The draw loop: validation, then per instance vertex shading (each vertex
+// once, through a cache keyed by vertex number), primitive assembly, clipping
+// and setup, one primitive at a time in submission order. Set-up triangles go
+// either straight to the reference rasterizer or, on the fast path, into
+// batches binned to tiles that render one after another or in parallel.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -75,7 +76,7 @@ class DrawContext {
  public:
   DrawContext(const Framebuffer& fb, const PipelineState& state, const VertexInputs& inputs,
               const ShaderSet& shaders, const DrawArgs& args, const pipeline::DrawExtent& extent,
-              PipelineStats& stats, pipeline::ThreadPool* pool)
+              PipelineStats& stats, pipeline::ThreadPool* pool, bool fast, int laneWidth)
       : fb_(fb),
         state_(state),
         inputs_(inputs),
@@ -88,7 +89,8 @@ class DrawContext {
         transform_(viewport_, state.raster.convention, extent.height),
         rect_(drawRect(state, viewport_, extent.width, extent.height)),
         fetcher_(inputs),
-        backend_(fb, state, shaders, transform_.minDepth, transform_.maxDepth, stats) {
+        backend_(fb, state, shaders, transform_.minDepth, transform_.maxDepth, stats, fast),
+        laneWidth_(laneWidth) {
     const Convention conv = state.raster.convention;
     provoking_ = state.raster.provokingVertex.value_or(conv == Convention::OpenGL ? ProvokingVertex::Last
                                                                                   : ProvokingVertex::First);
@@ -114,8 +116,9 @@ class DrawContext {
     setup_.varyingCount = layout_.varyingCount;
     interp_.varyingCount = layout_.varyingCount;
     interp_.modes = shaders.table->interpolation.data();
-    if (pool && pool->threadCount() > 1 && isTriangleTopology(state.topology)) {
-      pool_ = pool;
+    if (fast && isTriangleTopology(state.topology)) {
+      binned_ = true;
+      if (pool && pool->threadCount() > 1) pool_ = pool;
       batch_.reserve(kTriangleBatch);
     }
   }
@@ -221,6 +224,7 @@ class DrawContext {
                                    for (int i = 0; i < p.vertexCount; ++i)
                                      v[i] = shaded_.data() + slot[i] * size_t(layout_.floatCount);
                                    ++stats_.primitivesAssembled;
+                                   stats_.verticesReferenced += uint64_t(p.vertexCount);
                                    interp_.primitiveId = primitiveId_++;
                                    interp_.flat = v[p.provoking] + layout_.varyingOffset();
                                    for (int i = 0; i < p.vertexCount; ++i) {
@@ -272,7 +276,7 @@ class DrawContext {
       case setup::SetupResult::Ok: break;
     }
     ++stats_.primitivesRasterized;
-    if (!pool_) {
+    if (!binned_) {
       raster::rasterizeTriangle(t, interp_, rect_, backend_);
       return;
     }
@@ -284,7 +288,8 @@ class DrawContext {
   }
 
   // Renders the batched triangles: binned into screen tiles in submission
-  // order, then the tiles in parallel, each with its own back end and counters.
+  // order, then the tiles (in parallel when there is a pool), each with its
+  // worker's back end, counters and hierarchical-Z bounds.
   void flushBatch() {
     if (batch_.empty()) return;
     const int tilesX = (extent_.width + kTileSize - 1) / kTileSize;
@@ -298,25 +303,37 @@ class DrawContext {
           bins_[size_t(ty * tilesX + tx)].push_back(i);
       }
     }
-    const int workers = pool_->threadCount();
+    const int workers = pool_ ? pool_->threadCount() : 1;
     std::vector<PipelineStats> workerStats(static_cast<size_t>(workers));
     std::vector<output::FragmentBackend> backends;
     backends.reserve(size_t(workers));
     for (int w = 0; w < workers; ++w) {
       backends.emplace_back(fb_, state_, shaders_, transform_.minDepth, transform_.maxDepth,
-                            workerStats[size_t(w)]);
+                            workerStats[size_t(w)], true);
     }
-    pool_->parallelFor(uint32_t(bins_.size()), [&](uint32_t tile, int worker) {
+    std::vector<output::TileDepthBounds> hiz(static_cast<size_t>(workers));
+    auto renderTile = [&](uint32_t tile, int worker) {
+      if (bins_[tile].empty()) return;
       const int tx = int(tile) % tilesX, ty = int(tile) / tilesX;
       const setup::PixelRect clip{tx * kTileSize, ty * kTileSize, (tx + 1) * kTileSize, (ty + 1) * kTileSize};
+      PipelineStats& stats = workerStats[size_t(worker)];
+      ++stats.tilesTouched;
+      output::TileDepthBounds& bounds = hiz[size_t(worker)];
+      bounds.reset(fb_.depthStencil, clip.x0, clip.y0);
       raster::InterpolationInfo info = interp_;
       for (const uint32_t i : bins_[tile]) {
         const BinnedTriangle& b = batch_[i];
         info.flat = b.flat.data();
         info.primitiveId = b.primitiveId;
-        raster::rasterizeTriangle(b.setup, info, clip, backends[size_t(worker)]);
+        raster::rasterizeTriangleBlocks(b.setup, info, clip, backends[size_t(worker)],
+                                        fb_.depthStencil ? &bounds : nullptr, laneWidth_, stats);
       }
-    });
+    };
+    if (pool_) {
+      pool_->parallelFor(uint32_t(bins_.size()), renderTile);
+    } else {
+      for (uint32_t tile = 0; tile < bins_.size(); ++tile) renderTile(tile, 0);
+    }
     for (const PipelineStats& s : workerStats) stats_ += s;
     batch_.clear();
   }
@@ -372,6 +389,7 @@ class DrawContext {
   geometry::ClipPlanes planes_;
   setup::TriangleSetupContext setup_;
   raster::InterpolationInfo interp_;
+  int laneWidth_ = 4;
   ProvokingVertex provoking_ = ProvokingVertex::Last;
 
   uint32_t instance_ = 0;
@@ -381,7 +399,8 @@ class DrawContext {
   std::vector<bool> slotReady_;
   std::unordered_map<uint32_t, size_t> slots_;
 
-  pipeline::ThreadPool* pool_ = nullptr;  // set when triangles go to the threaded back end
+  bool binned_ = false;                   // triangles go to the tiled back end (the fast path)
+  pipeline::ThreadPool* pool_ = nullptr;  // set when the tiles render in parallel
   std::vector<BinnedTriangle> batch_;
   std::vector<std::vector<uint32_t>> bins_;  // per tile: indices into batch_, in submission order
 };
@@ -401,7 +420,48 @@ int defaultThreadCount() {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
-Renderer::Renderer(int threads) { setThreadCount(threads); }
+namespace {
+void checkLaneWidth(int lanes, const std::string& source) {
+  if (lanes != 4 && lanes != 8 && lanes != 16) {
+    throw Error(ErrorCode::InvalidArgument,
+                source + " lane width " + std::to_string(lanes) + ": expected 4, 8 or 16");
+  }
+}
+}  // namespace
+
+Renderer::Renderer(int threads) {
+#if defined(__AVX2__)
+  // Built for x86-64-v3 (CMake TESSERA_ARCH): say so instead of dying on an
+  // illegal instruction somewhere later.
+  if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma")) {
+    throw Error(ErrorCode::Unsupported,
+                "this build of tessera needs a CPU with AVX2 and FMA (x86-64-v3); rebuild with "
+                "-DTESSERA_ARCH=x86-64 for older CPUs");
+  }
+#endif
+  setThreadCount(threads);
+  if (const char* env = std::getenv("TESSERA_PATH"); env && *env) {
+    const std::string value = env;
+    if (value == "reference") {
+      path_ = RenderPath::Reference;
+    } else if (value != "fast") {
+      throw Error(ErrorCode::InvalidArgument, "TESSERA_PATH='" + value + "': expected 'fast' or 'reference'");
+    }
+  }
+  if (const char* env = std::getenv("TESSERA_LANES"); env && *env) {
+    char* end = nullptr;
+    const long n = std::strtol(env, &end, 10);
+    if (*end != '\0')
+      throw Error(ErrorCode::InvalidArgument, std::string("TESSERA_LANES='") + env + "' is not a number");
+    checkLaneWidth(int(n), "TESSERA_LANES:");
+    laneWidth_ = int(n);
+  }
+}
+
+void Renderer::setLaneWidth(int lanes) {
+  checkLaneWidth(lanes, "Renderer::setLaneWidth:");
+  laneWidth_ = lanes;
+}
 
 void Renderer::setThreadCount(int threads) {
   const int n = threads > 0 ? threads : defaultThreadCount();
@@ -419,7 +479,9 @@ void Renderer::draw(const Framebuffer& target, const PipelineState& state, const
                     const ShaderSet& shaders, const DrawArgs& args) {
   const pipeline::DrawExtent extent = pipeline::validateDraw(target, state, inputs, shaders, args);
   if (args.count == 0 || args.instanceCount == 0) return;
-  DrawContext(target, state, inputs, shaders, args, extent, stats_, pool_.get()).run();
+  DrawContext(target, state, inputs, shaders, args, extent, stats_, pool_.get(), path_ == RenderPath::Fast,
+              laneWidth_)
+      .run();
 }
 
 }  // namespace tessera

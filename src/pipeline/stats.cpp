@@ -10,6 +10,7 @@ struct Field {
 };
 constexpr Field kFields[] = {
     {"vertices_shaded", &PipelineStats::verticesShaded},
+    {"vertices_referenced", &PipelineStats::verticesReferenced},
     {"primitives_assembled", &PipelineStats::primitivesAssembled},
     {"primitives_rejected", &PipelineStats::primitivesRejected},
     {"primitives_clipped", &PipelineStats::primitivesClipped},
@@ -17,6 +18,9 @@ constexpr Field kFields[] = {
     {"primitives_culled_face", &PipelineStats::primitivesCulledFace},
     {"primitives_culled_area", &PipelineStats::primitivesCulledArea},
     {"primitives_rasterized", &PipelineStats::primitivesRasterized},
+    {"tiles_touched", &PipelineStats::tilesTouched},
+    {"blocks_rasterized", &PipelineStats::blocksRasterized},
+    {"blocks_rejected_hiz", &PipelineStats::blocksRejectedHiZ},
     {"quads_shaded", &PipelineStats::quadsShaded},
     {"fragments_shaded", &PipelineStats::fragmentsShaded},
     {"fragments_discarded", &PipelineStats::fragmentsDiscarded},

@@ -1,6 +1,9 @@
-// Rasterization (S1, S2) for the reference path: triangles, lines and points
-// turned into 2x2 quads of fragments with interpolated inputs, handed to the
-// fragment back end one quad at a time in scan order.
+// Rasterization (S1, S2): triangles, lines and points turned into 2x2 quads
+// of fragments with interpolated inputs, handed to the fragment back end one
+// quad at a time. The reference path scans a triangle's bounding box quad by
+// quad; the fast path walks a tile's 8x8 blocks (hierarchical rasterization
+// with hierarchical Z). Both compute the same integer edge values, so the
+// same fragments.
 #pragma once
 
 #include <tessera/pipeline/shader.hpp>
@@ -23,6 +26,19 @@ struct InterpolationInfo {
 // coordinates, so that no 2x2 quad straddles it: tiles of the threaded path).
 void rasterizeTriangle(const setup::TriangleSetup& t, const InterpolationInfo& info,
                        const setup::PixelRect& clip, output::FragmentBackend& backend);
+
+// The fast path for the part of `t` inside `tile` (a kTileSize-aligned tile):
+// 8x8 blocks that the edge functions show to be outside are skipped without
+// visiting a pixel, blocks wholly inside need no per-pixel edge test, and,
+// where the back end allows it, blocks whose stored depths the triangle's
+// depth range cannot pass are rejected before interpolation (`hiz` holds the
+// tile's block bounds; may be null).
+// `laneWidth` (4, 8 or 16) is how many lanes the fragment stages run at once:
+// 4 shades quad by quad, 8 and 16 two and four quads side by side where the
+// back end has spans.
+void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationInfo& info,
+                             const setup::PixelRect& tile, output::FragmentBackend& backend,
+                             output::TileDepthBounds* hiz, int laneWidth, PipelineStats& stats);
 
 struct LineContext {
   setup::ViewportTransform viewport;

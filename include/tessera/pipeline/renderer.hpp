@@ -6,11 +6,12 @@
 //   early or late depth/stencil -> fragment shader -> blending -> targets.
 //
 // Vertex processing, clipping and setup run on the calling thread, one
-// primitive at a time in submission order. Rasterization and per-fragment
-// work run either on that thread too (one thread: the reference path), or,
-// for triangles with more threads, on screen tiles in parallel: each tile
-// takes the draw's triangles in submission order and no two threads touch a
-// pixel, so the image is the same bits at every thread count.
+// primitive at a time in submission order. On the fast path (the default)
+// triangles are then binned into screen tiles that render one after another
+// or, with more threads, in parallel: each tile takes the draw's triangles in
+// submission order and no two threads touch a pixel, so the image is the same
+// bits at every thread count. Lines, points and the reference path rasterize
+// on the calling thread.
 #pragma once
 
 #include <cstdint>
@@ -36,6 +37,17 @@ namespace pipeline {
 class ThreadPool;
 }
 
+// Which implementation rasterizes triangles and runs the per-fragment stages.
+// Both give the same pixels and the same statistics (except the fast path's
+// own tile and block counters); the reference path is the simple one to read
+// and to test the fast one against.
+enum class RenderPath : uint8_t {
+  Fast,       // tiles of 64x64 pixels (in parallel with more than one thread),
+              // 8x8 blocks with hierarchical Z, whole-quad depth and RGBA8 colour
+  Reference,  // every quad of a triangle's bounding box, one pixel at a time,
+              // on the calling thread
+};
+
 class Renderer {
  public:
   // `threads` <= 0: the environment variable TESSERA_THREADS when set, else
@@ -49,6 +61,19 @@ class Renderer {
   // Changes the thread count (same rule as the constructor); not during a draw.
   void setThreadCount(int threads);
 
+  // The default is RenderPath::Fast, or what TESSERA_PATH says ("fast" or
+  // "reference").
+  RenderPath path() const { return path_; }
+  void setPath(RenderPath path) { path_ = path; }
+
+  // Lanes the fast path's fragment stages run at once: 4 (one 2x2 quad), 8 or
+  // 16 (two or four quads side by side). The image is the same bits at every
+  // width; throws Error(InvalidArgument) for other values. The default is
+  // TESSERA_LANES when set, else 8 (16 lanes are two AVX2 registers per value and
+  // slower in an x86-64-v3 build).
+  int laneWidth() const { return laneWidth_; }
+  void setLaneWidth(int lanes);
+
   // Draws `args` with `state` and `shaders` into `target`. Validates every
   // input first (buffer ranges, attribute layouts, target sizes, enum values,
   // viewport) and throws tessera::Error naming the problem before touching a
@@ -61,6 +86,8 @@ class Renderer {
 
  private:
   PipelineStats stats_;
+  RenderPath path_ = RenderPath::Fast;
+  int laneWidth_ = 8;
   std::unique_ptr<pipeline::ThreadPool> pool_;
 };
 

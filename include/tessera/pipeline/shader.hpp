@@ -78,10 +78,17 @@ template <class F> struct FragmentOutput {
 using VertexLanes = Float<1>;    // the reference path shades one vertex at a time
 using FragmentLanes = Float<4>;  // and one 2x2 quad at a time
 
+template <int N>
+using FragmentFunction = void (*)(const void* shader, const FragmentInput<Float<N>>& in,
+                                  FragmentOutput<Float<N>>& out);
+
 struct ShaderTable {
   void (*vertex)(const void* shader, const VertexInput<VertexLanes>& in, VertexOutput<VertexLanes>& out);
-  void (*fragment)(const void* shader, const FragmentInput<FragmentLanes>& in,
-                   FragmentOutput<FragmentLanes>& out);
+  FragmentFunction<4> fragment;
+  // The fast path's wider entries: 2 and 4 quads side by side, lanes 4q..4q+3
+  // being quad q (its pixels in quad lane order).
+  FragmentFunction<8> fragment8;
+  FragmentFunction<16> fragment16;
   int varyingCount;
   std::array<Interpolation, kMaxVaryings> interpolation;
   int colorOutputs;
@@ -117,12 +124,14 @@ template <class VS, class FS> struct ShaderTableFor {
   static void vertex(const void* s, const VertexInput<VertexLanes>& in, VertexOutput<VertexLanes>& out) {
     (*static_cast<const VS*>(s))(in, out);
   }
-  static void fragment(const void* s, const FragmentInput<FragmentLanes>& in,
-                       FragmentOutput<FragmentLanes>& out) {
+  template <int N>
+  static void fragment(const void* s, const FragmentInput<Float<N>>& in, FragmentOutput<Float<N>>& out) {
     (*static_cast<const FS*>(s))(in, out);
   }
   static constexpr ShaderTable kTable{&vertex,
-                                      &fragment,
+                                      &fragment<4>,
+                                      &fragment<8>,
+                                      &fragment<16>,
                                       VS::kVaryingCount,
                                       interpolationOf<VS>(),
                                       colorOutputsOf<FS>(),

@@ -38,6 +38,15 @@ TESSERA_VECTOR_TYPE(int32_t, 1)
 TESSERA_VECTOR_TYPE(int32_t, 4)
 TESSERA_VECTOR_TYPE(int32_t, 8)
 TESSERA_VECTOR_TYPE(int32_t, 16)
+TESSERA_VECTOR_TYPE(uint32_t, 4)
+TESSERA_VECTOR_TYPE(uint32_t, 8)
+TESSERA_VECTOR_TYPE(uint32_t, 16)
+TESSERA_VECTOR_TYPE(int64_t, 4)
+TESSERA_VECTOR_TYPE(int64_t, 8)
+TESSERA_VECTOR_TYPE(int64_t, 16)
+TESSERA_VECTOR_TYPE(double, 4)
+TESSERA_VECTOR_TYPE(double, 8)
+TESSERA_VECTOR_TYPE(double, 16)
 #undef TESSERA_VECTOR_TYPE
 template <class T, int N> using VectorOf = typename VectorType<T, N>::type;
 }  // namespace detail

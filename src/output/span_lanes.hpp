@@ -1,0 +1,141 @@
+// Lane layout of the fast path's spans: N / 4 quads side by side in a strip
+// two pixels high, lanes 4q..4q+3 being quad q's pixels (0,0) (1,0) (0,1)
+// (1,1). Gathers the strip's 32-bit words (depth words or RGBA8 pixels) from
+// its two rows into lane order and scatters them back, and does per lane what
+// the reference path does per pixel: depth encoding and comparison, the
+// RGBA8 conversions (output/rgba8_quad.hpp has the rules).
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+
+#include <tessera/math/vec.hpp>
+#include <tessera/pipeline/resources.hpp>
+#include <tessera/pipeline/state.hpp>
+#include <tessera/simd/lanes.hpp>
+
+namespace tessera::output::span {
+
+template <int N> struct Lanes {
+  static_assert(N == 8 || N == 16, "spans of 2 or 4 quads");
+  using Words = simd::detail::VectorOf<uint32_t, N>;
+  using Ints = simd::detail::VectorOf<int32_t, N>;
+  using Row = simd::detail::VectorOf<uint32_t, N / 2>;  // the strip's words in one row
+
+  // Pixel offsets of lane i from the strip's top-left pixel.
+  static Float<N> offsetX() {
+    Float<N> r;
+    for (int i = 0; i < N; ++i) r.set(i, float(2 * (i / 4) + (i & 1)));
+    return r;
+  }
+  static Float<N> offsetY() {
+    Float<N> r;
+    for (int i = 0; i < N; ++i) r.set(i, float((i >> 1) & 1));
+    return r;
+  }
+
+  static Words gather(const uint32_t* row0, const uint32_t* row1) {
+    Row a, b;
+    std::memcpy(&a, row0, sizeof(Row));
+    std::memcpy(&b, row1, sizeof(Row));
+    if constexpr (N == 8) {
+      return __builtin_shufflevector(a, b, 0, 1, 4, 5, 2, 3, 6, 7);
+    } else {
+      return __builtin_shufflevector(a, b, 0, 1, 8, 9, 2, 3, 10, 11, 4, 5, 12, 13, 6, 7, 14, 15);
+    }
+  }
+  static void scatter(uint32_t* row0, uint32_t* row1, Words w) {
+    Row a, b;
+    if constexpr (N == 8) {
+      a = __builtin_shufflevector(w, w, 0, 1, 4, 5);
+      b = __builtin_shufflevector(w, w, 2, 3, 6, 7);
+    } else {
+      a = __builtin_shufflevector(w, w, 0, 1, 4, 5, 8, 9, 12, 13);
+      b = __builtin_shufflevector(w, w, 2, 3, 6, 7, 10, 11, 14, 15);
+    }
+    std::memcpy(row0, &a, sizeof(Row));
+    std::memcpy(row1, &b, sizeof(Row));
+  }
+
+  // All-ones words in the lanes set in `bits`.
+  static Words laneWords(uint32_t bits) {
+    Words iota;
+    for (int i = 0; i < N; ++i) iota[i] = uint32_t(i);
+    return -((Words{} + bits) >> iota & 1u);
+  }
+  static Words select(uint32_t bits, Words a, Words b) {
+    const Words m = laneWords(bits);
+    return (a & m) | (b & ~m);
+  }
+  static uint32_t bitsOf(Words mask) {
+    uint32_t r = 0;
+    for (int i = 0; i < N; ++i) r |= (mask[i] >> 31) << i;
+    return r;
+  }
+};
+
+// DepthStencilTarget::encodeDepth per lane.
+template <int N> typename Lanes<N>::Words depthWords(const DepthStencilTarget& ds, Float<N> z) {
+  typename Lanes<N>::Words w;
+  if (ds.format() == DepthFormat::D32_Float || ds.format() == DepthFormat::D32_Float_S8_UInt) {
+    // encodeDepth's clamp (NaN and -0 to +0, at most 1), then the float's bits.
+    const Float<N> zero(0.0f), one(1.0f);
+    Float<N> c = simd::select(z > zero, z, zero);
+    c = simd::select(c > one, one, c);
+    std::memcpy(&w, &c.v, sizeof(w));
+  } else {
+    for (int i = 0; i < N; ++i) w[i] = ds.encodeDepth(z[i]);
+  }
+  return w;
+}
+
+// Lanes where `incoming OP stored` holds, as bits.
+template <int N> uint32_t compareWords(CompareOp op, typename Lanes<N>::Words a, typename Lanes<N>::Words b) {
+  using W = typename Lanes<N>::Words;
+  W m{};
+  switch (op) {
+    case CompareOp::Never: return 0;
+    case CompareOp::Less: m = W(a < b); break;
+    case CompareOp::Equal: m = W(a == b); break;
+    case CompareOp::LessOrEqual: m = W(a <= b); break;
+    case CompareOp::Greater: m = W(a > b); break;
+    case CompareOp::NotEqual: m = W(a != b); break;
+    case CompareOp::GreaterOrEqual: m = W(a >= b); break;
+    case CompareOp::Always: return N == 32 ? ~0u : (1u << N) - 1u;
+  }
+  return Lanes<N>::bitsOf(m);
+}
+
+template <int N> uint32_t quadsWithLanes(uint32_t bits) {
+  uint32_t n = 0;
+  for (int q = 0; q < N / 4; ++q) n += ((bits >> (4 * q)) & 15u) != 0;
+  return n;
+}
+
+template <class F> Vec4<F> clamp01(const Vec4<F>& c) {
+  const F zero(0.0f), one(1.0f);
+  return {simd::clamp(c.x, zero, one), simd::clamp(c.y, zero, one), simd::clamp(c.z, zero, one),
+          simd::clamp(c.w, zero, one)};
+}
+
+// Channel c of RGBA8 pixels as floats: byte / 255.0f (ColorTarget::read).
+template <int N> Float<N> channel(typename Lanes<N>::Words w, int c) {
+  using V = typename Float<N>::Vec;
+  const typename Lanes<N>::Ints bytes = typename Lanes<N>::Ints((w >> uint32_t(8 * c)) & 0xffu);
+  return Float<N>::fromVector(__builtin_convertvector(bytes, V)) / Float<N>(255.0f);
+}
+
+// ColorTarget::write's UNorm8 rule per lane (see rgba8::toUNorm8).
+template <int N> typename Lanes<N>::Words toUNorm8(Float<N> c) {
+  const Float<N> scaled = c * Float<N>(255.0f) + Float<N>(0.5f);
+  const Float<N> v = simd::select(
+      c > Float<N>(0.0f), simd::select(c >= Float<N>(1.0f), Float<N>(255.0f), scaled), Float<N>(0.0f));
+  return typename Lanes<N>::Words(__builtin_convertvector(v.v, typename Lanes<N>::Ints));
+}
+
+template <int N> typename Lanes<N>::Words pack(const Vec4<Float<N>>& c) {
+  return toUNorm8<N>(c.x) | (toUNorm8<N>(c.y) << 8u) | (toUNorm8<N>(c.z) << 16u) | (toUNorm8<N>(c.w) << 24u);
+}
+
+}  // namespace tessera::output::span

@@ -1,0 +1,221 @@
+// The fast triangle rasterizer: tile -> 8x8 blocks -> 2x2 quads.
+//
+// Edge functions are linear, so over a block their extremes lie at the
+// block's corner pixel centres: four evaluations decide whether a block is
+// outside an edge (skip it), inside all three (every pixel covered, no
+// per-pixel test) or crossed by an edge (test its pixels). Per-pixel values
+// are stepped from exact int64 values by exact integer adds, so every pixel
+// gets the same edge values, coverage and interpolated inputs as the
+// reference rasterizer computes directly (triangle_rasterizer.cpp).
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstring>
+
+#include "raster/rasterizer.hpp"
+#include "setup/interpolation.hpp"
+
+namespace tessera::raster {
+
+namespace {
+
+using output::kBlockSize;
+
+// The triangle's window depth range as depth words, widened by more than the
+// rounding error of interpolateTriangle, so that every fragment's word lies
+// inside it. For covered pixels the barycentrics lie in [0, 1] up to a few
+// ulps, so the interpolated depth is within a few ulps of the vertices' range;
+// 2^-18 of the magnitudes involved is a wide margin.
+struct DepthRange {
+  uint32_t lo, hi;
+};
+DepthRange depthRange(const setup::TriangleSetup& t, const output::FragmentBackend& backend) {
+  const float zmin = std::min({t.z[0], t.z[1], t.z[2]}), zmax = std::max({t.z[0], t.z[1], t.z[2]});
+  const float margin = (std::max(std::abs(zmin), std::abs(zmax)) + 2.0f * (zmax - zmin)) * 0x1p-18f;
+  return {backend.depthWord(zmin + t.depthBias - margin), backend.depthWord(zmax + t.depthBias + margin)};
+}
+
+// float(e) for exact edge values |e| < 2^51, lane-wise: e becomes a double
+// exactly (added to the bits of 1.5 * 2^52, whose ulp is 1), and that double
+// rounds to the same float as the integer would.
+template <int N> Float<N> edgeToFloat(simd::detail::VectorOf<int64_t, N> e) {
+  using D = simd::detail::VectorOf<double, N>;
+  const int64_t magicBits = 0x4338000000000000;  // 1.5 * 2^52
+  const auto biased = e + magicBits;
+  D d;
+  std::memcpy(&d, &biased, sizeof(d));
+  d = d - 6755399441055744.0;
+  return Float<N>::fromVector(__builtin_convertvector(d, typename Float<N>::Vec));
+}
+
+// Edge values of a span's N lanes relative to its top-left pixel centre.
+template <int N> struct SpanOffsets {
+  simd::detail::VectorOf<int64_t, N> edge[3];
+  SpanOffsets(const int64_t stepX[3], const int64_t stepY[3]) {
+    for (int i = 0; i < 3; ++i) {
+      for (int k = 0; k < N; ++k) edge[i][k] = (2 * (k / 4) + (k & 1)) * stepX[i] + ((k >> 1) & 1) * stepY[i];
+    }
+  }
+};
+
+// The lanes of span bits from a block's coverage: quad q takes bits
+// 2q, 2q + 1 of `row` and of the row below.
+template <int N> uint32_t spanCoverage(uint64_t mask, int shift) {
+  uint32_t c = 0;
+  for (int q = 0; q < N / 4; ++q) {
+    const uint32_t top = uint32_t(mask >> (shift + 2 * q)) & 3u;
+    const uint32_t bottom = uint32_t(mask >> (shift + 2 * q + kBlockSize)) & 3u;
+    c |= (top | bottom << 2) << (4 * q);
+  }
+  return c;
+}
+
+template <int N>
+void shadeSpan(const setup::TriangleSetup& t, const InterpolationInfo& info, const SpanOffsets<N>& offsets,
+               const int64_t e[3], int qx, int qy, uint32_t coverage, FragmentInput<Float<N>>& in,
+               output::FragmentBackend& backend) {
+  Float<N> l[3];
+  for (int i = 0; i < 3; ++i) l[i] = edgeToFloat<N>(offsets.edge[i] + e[i]);
+  Float<N> z;
+  setup::interpolateTriangle(t, l, info.varyingCount, info.modes, info.flat, in, z);
+  backend.shadeSpan<N>(qx, qy, coverage, in, z);
+}
+
+}  // namespace
+
+void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationInfo& info,
+                             const setup::PixelRect& tile, output::FragmentBackend& backend,
+                             output::TileDepthBounds* hiz, int laneWidth, PipelineStats& stats) {
+  constexpr int64_t kHalf = kSubpixelOne / 2;
+  const setup::PixelRect r{std::max(t.bounds.x0, tile.x0), std::max(t.bounds.y0, tile.y0),
+                           std::min(t.bounds.x1, tile.x1), std::min(t.bounds.y1, tile.y1)};
+  if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
+
+  // E_i(px + 1, py) - E_i(px, py) and E_i(px, py + 1) - E_i(px, py), per pixel.
+  int64_t stepX[3], stepY[3], minInside[3];
+  for (int i = 0; i < 3; ++i) {
+    const int a = i == 2 ? 0 : i + 1, b = i == 0 ? 2 : (i == 1 ? 0 : 1);
+    stepX[i] = -(t.y[b] - t.y[a]) * kSubpixelOne;
+    stepY[i] = (t.x[b] - t.x[a]) * kSubpixelOne;
+    minInside[i] = t.topLeft[i] ? 0 : 1;  // covered: E_i >= minInside[i] (the top-left rule)
+  }
+  auto edgeAt = [&](int i, int px, int py) {
+    return t.edge(i, int64_t(px) * kSubpixelOne + kHalf, int64_t(py) * kSubpixelOne + kHalf);
+  };
+
+  const bool useHiZ = hiz && backend.hierarchicalZ();
+  DepthRange range{};
+  if (useHiZ) range = depthRange(t, backend);
+
+  FragmentInput<FragmentLanes> in;
+  in.frontFacing = t.frontFacing;
+  in.primitiveId = info.primitiveId;
+  const bool spans = laneWidth > 4 && backend.spans();
+  FragmentInput<Float<8>> in8;
+  FragmentInput<Float<16>> in16;
+  in8.frontFacing = in16.frontFacing = t.frontFacing;
+  in8.primitiveId = in16.primitiveId = info.primitiveId;
+  const SpanOffsets<8> offsets8(stepX, stepY);
+  const SpanOffsets<16> offsets16(stepX, stepY);
+
+  for (int by = r.y0 & ~(kBlockSize - 1); by < r.y1; by += kBlockSize) {
+    for (int bx = r.x0 & ~(kBlockSize - 1); bx < r.x1; bx += kBlockSize) {
+      // The block's pixels inside r.
+      const int x0 = std::max(bx, r.x0), x1 = std::min(bx + kBlockSize, r.x1);
+      const int y0 = std::max(by, r.y0), y1 = std::min(by + kBlockSize, r.y1);
+      bool outside = false, inside = true;
+      for (int i = 0; i < 3 && !outside; ++i) {
+        const int64_t c00 = edgeAt(i, x0, y0), c10 = c00 + stepX[i] * (x1 - 1 - x0);
+        const int64_t c01 = c00 + stepY[i] * (y1 - 1 - y0), c11 = c10 + stepY[i] * (y1 - 1 - y0);
+        const int64_t hi = std::max({c00, c10, c01, c11}), lo = std::min({c00, c10, c01, c11});
+        outside = hi < minInside[i];
+        inside = inside && lo >= minInside[i];
+      }
+      if (outside) continue;
+
+      // Coverage of the block, bit (y - by) * 8 + (x - bx).
+      uint64_t mask = 0;
+      if (inside) {
+        const uint64_t row = ((1ull << (x1 - x0)) - 1) << (x0 - bx);
+        for (int y = y0; y < y1; ++y) mask |= row << ((y - by) * kBlockSize);
+      } else {
+        int64_t rowStart[3];
+        for (int i = 0; i < 3; ++i) rowStart[i] = edgeAt(i, x0, y0);
+        for (int y = y0; y < y1; ++y) {
+          int64_t e[3] = {rowStart[0], rowStart[1], rowStart[2]};
+          for (int x = x0; x < x1; ++x) {
+            if (e[0] >= minInside[0] && e[1] >= minInside[1] && e[2] >= minInside[2])
+              mask |= 1ull << ((y - by) * kBlockSize + (x - bx));
+            for (int i = 0; i < 3; ++i) e[i] += stepX[i];
+          }
+          for (int i = 0; i < 3; ++i) rowStart[i] += stepY[i];
+        }
+      }
+      if (!mask) continue;
+      ++stats.blocksRasterized;
+
+      const int tbx = (bx - tile.x0) / kBlockSize, tby = (by - tile.y0) / kBlockSize;
+      if (useHiZ && output::rejectsBlock(backend.depthCompare(), range.lo, range.hi, hiz->get(tbx, tby))) {
+        ++stats.blocksRejectedHiZ;
+        backend.rejectFragments(uint32_t(std::popcount(mask)));
+        continue;
+      }
+
+      output::BlockDepthWrites writes;
+      if (useHiZ) backend.trackDepthWrites(&writes);
+      const int qx0 = x0 & ~1, qy0 = y0 & ~1;
+      int64_t quadRow[3];
+      for (int i = 0; i < 3; ++i) quadRow[i] = edgeAt(i, qx0, qy0);
+      for (int qy = qy0; qy < y1; qy += 2) {
+        if (spans && qy + 1 < backend.height() && bx + kBlockSize <= backend.width()) {
+          // The block's row of four quads as one span of 16 lanes or two of 8.
+          const int64_t dx = (bx - qx0);
+          int64_t e[3];
+          for (int i = 0; i < 3; ++i) e[i] = quadRow[i] + dx * stepX[i];
+          const int shift = (qy - by) * kBlockSize;
+          if (laneWidth == 16) {
+            const uint32_t coverage = spanCoverage<16>(mask, shift);
+            if (coverage) shadeSpan<16>(t, info, offsets16, e, bx, qy, coverage, in16, backend);
+          } else {
+            for (int half = 0; half < 2; ++half) {
+              const uint32_t coverage = spanCoverage<8>(mask, shift + 4 * half);
+              if (!coverage) continue;
+              int64_t eh[3];
+              for (int i = 0; i < 3; ++i) eh[i] = e[i] + 4 * half * stepX[i];
+              shadeSpan<8>(t, info, offsets8, eh, bx + 4 * half, qy, coverage, in8, backend);
+            }
+          }
+          for (int i = 0; i < 3; ++i) quadRow[i] += 2 * stepY[i];
+          continue;
+        }
+        int64_t e[3] = {quadRow[0], quadRow[1], quadRow[2]};
+        for (int qx = qx0; qx < x1; qx += 2) {
+          const int shift = (qy - by) * kBlockSize + (qx - bx);
+          // Quad lanes (0,0), (1,0), (0,1), (1,1) from the block's bits.
+          const uint32_t coverage =
+              uint32_t((mask >> shift) & 3) | uint32_t(((mask >> (shift + kBlockSize)) & 3) << 2);
+          if (coverage) {
+            FragmentLanes l[3];
+            for (int i = 0; i < 3; ++i) {
+              l[i].set(0, float(e[i]));
+              l[i].set(1, float(e[i] + stepX[i]));
+              l[i].set(2, float(e[i] + stepY[i]));
+              l[i].set(3, float(e[i] + stepX[i] + stepY[i]));
+            }
+            FragmentLanes z;
+            setup::interpolateTriangle(t, l, info.varyingCount, info.modes, info.flat, in, z);
+            backend.shadeQuad(qx, qy, coverage, in, z);
+          }
+          for (int i = 0; i < 3; ++i) e[i] += 2 * stepX[i];
+        }
+        for (int i = 0; i < 3; ++i) quadRow[i] += 2 * stepY[i];
+      }
+      if (useHiZ) {
+        backend.trackDepthWrites(nullptr);
+        hiz->update(tbx, tby, writes);
+      }
+    }
+  }
+}
+
+}  // namespace tessera::raster

@@ -1,0 +1,295 @@
+// The fast path against the reference path: tiles, 8x8 blocks, hierarchical
+// Z, whole-quad depth and RGBA8 code and 8- and 16-lane spans must give the
+// same bits in colour, depth and stencil, and the same statistics (but for
+// the fast path's own tile and block counters), at every lane width and
+// thread count, on scenes that reach every branch: spans and quad-at-a-time
+// fallbacks (stencil, odd target edges, float targets), discard, depth
+// writes, every depth compare, colour write masks and the W1-W4 workloads.
+#include <random>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <tessera/tessera.hpp>
+
+#include "bench/workloads.hpp"
+
+namespace tessera {
+namespace {
+
+struct Config {
+  RenderPath path;
+  int lanes;
+  int threads;
+  std::string name() const {
+    return std::string(path == RenderPath::Fast ? "fast" : "reference") + " lanes=" + std::to_string(lanes) +
+           " threads=" + std::to_string(threads);
+  }
+};
+const Config kConfigs[] = {{RenderPath::Fast, 4, 1}, {RenderPath::Fast, 8, 1},  {RenderPath::Fast, 16, 1},
+                           {RenderPath::Fast, 8, 3}, {RenderPath::Fast, 16, 2}, {RenderPath::Fast, 4, 8}};
+
+// The statistics both paths keep (the fast path's tile and block counters dropped).
+std::string sharedStats(const PipelineStats& s) {
+  PipelineStats c = s;
+  c.tilesTouched = c.blocksRasterized = c.blocksRejectedHiZ = 0;
+  return c.toString();
+}
+
+struct Frame {
+  std::vector<uint8_t> color;
+  std::vector<float> colorFloat;
+  std::vector<float> depth;
+  std::vector<uint8_t> stencil;
+  std::string stats;
+  uint64_t blocksRejected = 0;
+};
+
+void expectSame(const Frame& reference, const Frame& f, const std::string& what) {
+  EXPECT_TRUE(reference.color == f.color) << "colour differs: " << what;
+  EXPECT_TRUE(reference.colorFloat == f.colorFloat) << "float colour differs: " << what;
+  EXPECT_TRUE(reference.depth == f.depth) << "depth differs: " << what;
+  EXPECT_TRUE(reference.stencil == f.stencil) << "stencil differs: " << what;
+  EXPECT_EQ(reference.stats, f.stats) << what;
+}
+
+struct ColorVs {
+  static constexpr int kVaryingCount = 4;
+  template <class F> void operator()(const VertexInput<F>& in, VertexOutput<F>& out) const {
+    out.position = in.attributes[0];
+    for (int i = 0; i < 4; ++i) out.varyings[size_t(i)] = in.attributes[1][i];
+  }
+};
+struct ColorFs {
+  template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
+    out.colors[0] = Vec4<F>(in.varyings[0], in.varyings[1], in.varyings[2], in.varyings[3]);
+  }
+};
+// Discards where the red varying is above 0.7 and writes its own depth:
+// the late-test branch.
+struct DiscardDepthFs {
+  static constexpr bool kMayDiscard = true;
+  static constexpr bool kWritesDepth = true;
+  template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
+    out.colors[0] = Vec4<F>(in.varyings[1], in.varyings[0], in.varyings[2], in.varyings[3]);
+    out.depth = in.fragCoord.z * F(0.5f) + in.varyings[2] * F(0.25f);
+    out.discard(in.varyings[0] > F(0.7f));
+  }
+};
+
+struct SceneOptions {
+  int width = 203, height = 151;  // odd: quads and spans hang over the right and bottom edges
+  ColorFormat colorFormat = ColorFormat::RGBA8_UNorm;
+  DepthFormat depthFormat = DepthFormat::D32_Float;
+  CompareOp compare = CompareOp::Less;
+  bool stencil = false;
+  bool blend = true;
+  bool discard = false;
+  uint8_t writeMask = kWriteAll;
+  int triangles = 1500;
+};
+
+// Random overlapping triangles, some huge, drawn over a cleared target.
+Frame renderRandom(const SceneOptions& o, const Config& c) {
+  struct Vertex {
+    Vec4f position, color;
+  };
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<float> pos(-1.2f, 1.2f), wide(-4.0f, 4.0f), depth(-1.0f, 1.0f),
+      unit(0.0f, 1.0f);
+  std::vector<Vertex> vertices;
+  for (int i = 0; i < o.triangles; ++i) {
+    const bool big = i % 50 == 0;
+    const float z = depth(rng);
+    for (int k = 0; k < 3; ++k) {
+      // A third of the triangles have constant depth (as W1's quads).
+      const float vz = i % 3 == 0 ? z : depth(rng);
+      vertices.push_back({{big ? wide(rng) : pos(rng), big ? wide(rng) : pos(rng), vz, 1.0f},
+                          {unit(rng), unit(rng), unit(rng), unit(rng)}});
+    }
+  }
+  const Buffer buffer = Buffer::from(vertices);
+  VertexInputs inputs;
+  inputs.bindings = {VertexBinding{sizeof(Vertex)}};
+  inputs.buffers = {&buffer};
+  inputs.attributes = {{0, 0, VertexFormat::Float4, 0}, {1, 0, VertexFormat::Float4, 16}};
+
+  ColorTarget color(o.width, o.height, o.colorFormat);
+  DepthStencilTarget ds(o.width, o.height, o.stencil ? DepthFormat::D24_UNorm_S8_UInt : o.depthFormat);
+  color.clear({0.2f, 0.3f, 0.4f, 1.0f});
+  ds.clear(o.compare == CompareOp::Greater || o.compare == CompareOp::GreaterOrEqual ? 0.0f : 1.0f, 0);
+  PipelineState state;
+  state.depth.testEnable = true;
+  state.depth.compare = o.compare;
+  if (o.stencil) {
+    state.stencil.enable = true;
+    state.stencil.front.passOp = state.stencil.back.passOp = StencilOp::IncrementWrap;
+    state.stencil.front.depthFailOp = state.stencil.back.depthFailOp = StencilOp::Invert;
+  }
+  BlendTargetState& b = state.blend.targets[0];
+  b.enable = o.blend;
+  b.srcColor = BlendFactor::SrcAlpha;
+  b.dstColor = BlendFactor::OneMinusSrcAlpha;
+  b.srcAlpha = BlendFactor::One;
+  b.dstAlpha = BlendFactor::OneMinusSrcAlpha;
+  b.writeMask = o.writeMask;
+
+  Renderer renderer(c.threads);
+  renderer.setPath(c.path);
+  renderer.setLaneWidth(c.lanes);
+  DrawArgs args;
+  args.count = uint32_t(vertices.size());
+  ColorVs vs;
+  ColorFs fs;
+  DiscardDepthFs discardFs;
+  const ShaderSet shaders = o.discard ? bindShaders(vs, discardFs) : bindShaders(vs, fs);
+  // Two draws: the second starts from the first's depth (HiZ bounds are per draw).
+  args.count = uint32_t(vertices.size() / 2 / 3 * 3);
+  renderer.draw({{&color}, &ds}, state, inputs, shaders, args);
+  args.first = args.count;
+  args.count = uint32_t(vertices.size()) - args.first;
+  renderer.draw({{&color}, &ds}, state, inputs, shaders, args);
+
+  Frame f;
+  f.color = color.toRGBA8();
+  for (int y = 0; y < o.height; ++y) {
+    for (int x = 0; x < o.width; ++x) {
+      if (o.colorFormat != ColorFormat::RGBA8_UNorm) {
+        const Vec4f v = color.read(x, y);
+        f.colorFloat.insert(f.colorFloat.end(), {v.x, v.y, v.z, v.w});
+      }
+      f.depth.push_back(ds.depth(x, y));
+      f.stencil.push_back(ds.stencil(x, y));
+    }
+  }
+  f.stats = sharedStats(renderer.stats());
+  f.blocksRejected = renderer.stats().blocksRejectedHiZ;
+  return f;
+}
+
+void expectAllConfigsMatch(const SceneOptions& o) {
+  const Frame reference = renderRandom(o, {RenderPath::Reference, 4, 1});
+  for (const Config& c : kConfigs) expectSame(reference, renderRandom(o, c), c.name());
+}
+
+TEST(FastPath, BlendedDepthTestedTrianglesMatchTheReference) { expectAllConfigsMatch({}); }
+
+TEST(FastPath, EveryDepthCompareMatchesTheReference) {
+  for (const CompareOp op :
+       {CompareOp::Never, CompareOp::Less, CompareOp::LessOrEqual, CompareOp::Equal, CompareOp::Greater,
+        CompareOp::GreaterOrEqual, CompareOp::NotEqual, CompareOp::Always}) {
+    SCOPED_TRACE(int(op));
+    SceneOptions o;
+    o.compare = op;
+    o.blend = false;
+    o.triangles = 600;
+    expectAllConfigsMatch(o);
+  }
+}
+
+TEST(FastPath, FixedPointDepthMatchesTheReference) {
+  for (const DepthFormat f : {DepthFormat::D16_UNorm, DepthFormat::D24_UNorm_S8_UInt}) {
+    SceneOptions o;
+    o.depthFormat = f;
+    o.triangles = 800;
+    expectAllConfigsMatch(o);
+  }
+}
+
+TEST(FastPath, StencilFallsBackToQuadsAndMatches) {
+  SceneOptions o;
+  o.stencil = true;
+  expectAllConfigsMatch(o);
+}
+
+TEST(FastPath, DiscardAndShaderDepthMatch) {
+  SceneOptions o;
+  o.discard = true;
+  expectAllConfigsMatch(o);
+}
+
+TEST(FastPath, ColorWriteMaskAndFloatTargetsMatch) {
+  SceneOptions masked;
+  masked.writeMask = kWriteR | kWriteA;
+  expectAllConfigsMatch(masked);
+  SceneOptions floats;
+  floats.colorFormat = ColorFormat::RGBA32_Float;
+  floats.triangles = 800;
+  expectAllConfigsMatch(floats);
+}
+
+TEST(FastPath, EvenTargetsUseSpansAndMatch) {
+  SceneOptions o;
+  o.width = 256;
+  o.height = 128;
+  expectAllConfigsMatch(o);
+}
+
+TEST(FastPath, HierarchicalZRejectsBlocksOfOccludedTriangles) {
+  // Opaque, constant-depth triangles from front to back: later ones lie behind
+  // the depth already written, whole blocks at a time.
+  SceneOptions o;
+  o.blend = false;
+  const Frame fast = renderRandom(o, {RenderPath::Fast, 8, 1});
+  EXPECT_GT(fast.blocksRejected, 0u);
+  expectSame(renderRandom(o, {RenderPath::Reference, 4, 1}), fast, "fast lanes=8");
+}
+
+Frame renderWorkload(const std::string& id, const Config& c) {
+  bench::WorkloadOptions options;
+  options.width = 320;
+  options.height = 180;
+  options.stacks = 64;
+  options.slices = 128;
+  auto w = bench::makeWorkload(id, options);
+  EXPECT_TRUE(w) << id;
+  w->setThreads(c.threads);
+  w->renderer().setPath(c.path);
+  w->renderer().setLaneWidth(c.lanes);
+  w->renderFrame();
+  Frame f;
+  f.color = w->color().toRGBA8();
+  for (int y = 0; y < w->height(); ++y) {
+    for (int x = 0; x < w->width(); ++x) f.depth.push_back(w->depth().depth(x, y));
+  }
+  f.stats = sharedStats(w->stats());
+  f.blocksRejected = w->stats().blocksRejectedHiZ;
+  return f;
+}
+
+TEST(FastPath, WorkloadsMatchTheReferenceAtEveryLaneWidth) {
+  for (const std::string id : {"W1", "W2", "W3", "W4"}) {
+    SCOPED_TRACE(id);
+    const Frame reference = renderWorkload(id, {RenderPath::Reference, 4, 1});
+    for (const Config& c : kConfigs) expectSame(reference, renderWorkload(id, c), c.name());
+  }
+}
+
+TEST(FastPath, W1RejectsTheHiddenQuadsByBlocks) {
+  const Frame f = renderWorkload("W1", {RenderPath::Fast, 8, 1});
+  // 320x180 has 40x23 blocks (the last row half outside); quads 1..15 are
+  // hidden everywhere but in the blocks the diagonal cuts.
+  EXPECT_GT(f.blocksRejected, 15u * 40u * 20u);
+}
+
+TEST(FastPath, BadLaneWidthsAreRefused) {
+  Renderer r(1);
+  EXPECT_THROW(r.setLaneWidth(5), Error);
+  EXPECT_THROW(r.setLaneWidth(32), Error);
+  r.setLaneWidth(16);
+  EXPECT_EQ(r.laneWidth(), 16);
+  setenv("TESSERA_LANES", "12", 1);
+  EXPECT_THROW(Renderer(1), Error);
+  setenv("TESSERA_LANES", "4", 1);
+  EXPECT_EQ(Renderer(1).laneWidth(), 4);
+  unsetenv("TESSERA_LANES");
+  setenv("TESSERA_PATH", "slow", 1);
+  EXPECT_THROW(Renderer(1), Error);
+  setenv("TESSERA_PATH", "reference", 1);
+  EXPECT_EQ(Renderer(1).path(), RenderPath::Reference);
+  unsetenv("TESSERA_PATH");
+}
+
+}  // namespace
+}  // namespace tessera
