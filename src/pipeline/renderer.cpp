@@ -71,12 +71,59 @@ bool finitePosition(const float* v) {
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]);
 }
 
+}  // namespace
+
+// A triangle whose vertices are shaded, waiting for the parallel front end.
+struct PendingTriangle {
+  uint32_t slot[3];
+  uint32_t provoking;  // slot of the provoking vertex
+  uint32_t primitiveId;
+};
+
+// One part's set-up triangles, in order. Grows and is kept; elements are
+// reused rather than value-initialised again.
+class SetupPart {
+ public:
+  BinnedTriangle& next() {
+    if (size_ == items_.size()) items_.resize(items_.size() * 2 + 256);
+    return items_[size_];
+  }
+  void commit() { ++size_; }
+  void clear() { size_ = 0; }
+  size_t size() const { return size_; }
+  const BinnedTriangle& operator[](size_t i) const { return items_[i]; }
+
+ private:
+  std::vector<BinnedTriangle> items_;
+  size_t size_ = 0;
+};
+
+// Storage that outlives a draw, so that consecutive draws reuse it instead of
+// allocating (and page-faulting in) tens of megabytes each time.
+struct DrawScratch {
+  std::vector<float> shaded;     // post-transform vertices, ClipVertex layout, by slot
+  std::vector<uint32_t> codes;   // per slot: outside code, clip code (geometry/clipper.hpp)
+  std::vector<uint8_t> state;    // per slot: kUnused, kNeeded, kShaded
+  std::vector<BinnedTriangle> batch;            // kTriangleBatch triangles for the tiles
+  std::vector<std::vector<uint32_t>> bins;      // per tile: indices into batch, in submission order
+  std::vector<raster::BlockRasterScratch> raster;  // per worker
+  std::vector<PendingTriangle> pending;
+  std::vector<SetupPart> parts;  // kSetupParts
+};
+
+namespace {
+
+enum : uint8_t { kUnused = 0, kNeeded = 1, kShaded = 2 };
+constexpr size_t kSetupWindow = 16384;  // triangles the parallel front end sets up at once
+constexpr uint32_t kSetupParts = 16;    // in this many parts (any thread count gives the same result)
+constexpr uint32_t kVertexChunk = 2048;  // vertices per parallel vertex-shading task
+
 // Everything one draw needs, set up once.
 class DrawContext {
  public:
   DrawContext(const Framebuffer& fb, const PipelineState& state, const VertexInputs& inputs,
               const ShaderSet& shaders, const DrawArgs& args, const pipeline::DrawExtent& extent,
-              PipelineStats& stats, pipeline::ThreadPool* pool, bool fast, int laneWidth)
+              PipelineStats& stats, pipeline::ThreadPool* pool, bool fast, int laneWidth, DrawScratch& scratch)
       : fb_(fb),
         state_(state),
         inputs_(inputs),
@@ -90,7 +137,8 @@ class DrawContext {
         rect_(drawRect(state, viewport_, extent.width, extent.height)),
         fetcher_(inputs),
         backend_(fb, state, shaders, transform_.minDepth, transform_.maxDepth, stats, fast),
-        laneWidth_(laneWidth) {
+        laneWidth_(laneWidth),
+        scratch_(scratch) {
     const Convention conv = state.raster.convention;
     provoking_ = state.raster.provokingVertex.value_or(conv == Convention::OpenGL ? ProvokingVertex::Last
                                                                                   : ProvokingVertex::First);
@@ -118,91 +166,130 @@ class DrawContext {
     interp_.modes = shaders.table->interpolation.data();
     if (fast && isTriangleTopology(state.topology)) {
       binned_ = true;
+      batch_.reserve(size_t(kTriangleBatch));
       if (pool && pool->threadCount() > 1) pool_ = pool;
-      batch_.reserve(kTriangleBatch);
+      if (scratch_.batch.size() < size_t(kTriangleBatch)) scratch_.batch.resize(size_t(kTriangleBatch));
     }
+    if (fast && pool && pool->threadCount() > 1) vertexPool_ = pool;
   }
 
   void run() {
     for (uint32_t instance = 0; instance < args_.instanceCount; ++instance) {
       beginInstance(args_.firstInstance + instance);
-      if (!args_.indexed) {
-        runSegment(0, args_.count);
-        continue;
+      if (vertexPool_ && direct_) {
+        // The fast path shades the vertices the primitives will use up front,
+        // in parallel: a first pass of primitive assembly marks them (so that
+        // exactly the vertices the reference path shades are shaded).
+        forEachSegment([this](uint32_t begin, uint32_t count) { markSegment(begin, count); });
+        shadeMarked();
       }
-      // Primitive restart splits the index stream into independent runs.
-      const uint32_t restart = pipeline::restartIndex(inputs_.indexType);
-      uint32_t begin = 0;
-      for (uint32_t i = 0; i < args_.count; ++i) {
-        if (state_.primitiveRestart && pipeline::readIndex(inputs_, uint64_t(args_.first) + i) == restart) {
-          runSegment(begin, i - begin);
-          begin = i + 1;
-        }
-      }
-      runSegment(begin, args_.count - begin);
+      parallelSetup_ = vertexPool_ && binned_ && direct_;
+      forEachSegment([this](uint32_t begin, uint32_t count) { runSegment(begin, count); });
+      // The next instance overwrites the shaded vertices these read.
+      if (parallelSetup_) setUpPending();
     }
     flushBatch();
   }
 
  private:
+  // Calls fn(begin, count) for each run of the draw between primitive-restart indices.
+  template <class Fn> void forEachSegment(Fn&& fn) {
+    if (!args_.indexed) {
+      fn(0, args_.count);
+      return;
+    }
+    const uint32_t restart = pipeline::restartIndex(inputs_.indexType);
+    uint32_t begin = 0;
+    if (state_.primitiveRestart) {
+      for (uint32_t i = 0; i < args_.count; ++i) {
+        if (pipeline::readIndex(inputs_, uint64_t(args_.first) + i) == restart) {
+          fn(begin, i - begin);
+          begin = i + 1;
+        }
+      }
+    }
+    fn(begin, args_.count - begin);
+  }
+
   void beginInstance(uint32_t instance) {
     instance_ = instance;
     primitiveId_ = 0;
     const size_t stride = size_t(layout_.floatCount);
-    if (!args_.indexed) {
-      shaded_.assign(size_t(args_.count) * stride, 0.0f);
-      slotReady_.assign(args_.count, false);
-      return;
-    }
     // A direct-mapped cache over the vertex numbers the draw reads when that
-    // range is small, else a hash map from vertex number to slot.
-    const uint64_t range = uint64_t(extent_.maxVertex) - extent_.minVertex + 1;
-    direct_ = range <= uint64_t(args_.count) * 4 + 1024;
-    if (direct_) {
-      shaded_.assign(size_t(range) * stride, 0.0f);
-      slotReady_.assign(size_t(range), false);
-    } else {
-      shaded_.clear();
-      slotReady_.clear();
-      slots_.clear();
-    }
+    // range is small (all of them when not indexed), else a hash map from
+    // vertex number to slot. Slots are never read before they are shaded, so
+    // the storage is not cleared, only the per-slot state.
+    const uint64_t range =
+        args_.indexed ? uint64_t(extent_.maxVertex) - extent_.minVertex + 1 : uint64_t(args_.count);
+    direct_ = !args_.indexed || range <= uint64_t(args_.count) * 4 + 1024;
+    slots_.clear();
+    const size_t slots = direct_ ? size_t(range) : 0;
+    if (scratch_.shaded.size() < slots * stride) scratch_.shaded.resize(slots * stride);
+    if (scratch_.codes.size() < slots * 2) scratch_.codes.resize(slots * 2);
+    scratch_.state.assign(slots, kUnused);
   }
 
-  // The slot of the shaded vertex at position `pos` of the draw (0..count-1),
-  // shading it on first use. (Slots, not pointers: the hash-map cache grows.)
+  // The vertex number and the slot of position `pos` (0..count-1) of the draw.
+  std::pair<uint32_t, size_t> vertexAt(uint32_t pos) const {
+    if (!args_.indexed) return {args_.first + pos, pos};
+    const uint32_t vertex =
+        uint32_t(int64_t(pipeline::readIndex(inputs_, uint64_t(args_.first) + pos)) + args_.baseVertex);
+    return {vertex, direct_ ? size_t(vertex - extent_.minVertex) : 0};
+  }
+
+  void markSegment(uint32_t begin, uint32_t count) {
+    geometry::assemblePrimitives(state_.topology, count, provoking_, [&](const geometry::AssembledPrimitive& p) {
+      for (int i = 0; i < p.vertexCount; ++i) scratch_.state[vertexAt(begin + p.v[i]).second] = kNeeded;
+    });
+  }
+
+  // Shades every slot marked kNeeded, in chunks spread over the threads. Each
+  // vertex's result depends on its inputs only, so the order does not matter.
+  void shadeMarked() {
+    const uint32_t slots = uint32_t(scratch_.state.size());
+    const uint32_t chunks = (slots + kVertexChunk - 1) / kVertexChunk;
+    std::vector<uint64_t> shadedPerChunk(chunks, 0);
+    const uint32_t base = args_.indexed ? extent_.minVertex : args_.first;
+    vertexPool_->parallelFor(chunks, [&](uint32_t chunk, int) {
+      const uint32_t end = std::min(slots, (chunk + 1) * kVertexChunk);
+      for (uint32_t slot = chunk * kVertexChunk; slot < end; ++slot) {
+        if (scratch_.state[slot] != kNeeded) continue;
+        shadeVertex(base + slot, slot);
+        scratch_.state[slot] = kShaded;
+        ++shadedPerChunk[chunk];
+      }
+    });
+    for (const uint64_t n : shadedPerChunk) stats_.verticesShaded += n;
+  }
+
+  // The slot of the shaded vertex at position `pos` of the draw, shading it
+  // on first use. (Slots, not pointers: the hash-map cache grows.)
   size_t slotAt(uint32_t pos) {
-    uint32_t vertex;
-    size_t slot;
-    if (!args_.indexed) {
-      vertex = args_.first + pos;
-      slot = pos;
-    } else {
-      vertex =
-          uint32_t(int64_t(pipeline::readIndex(inputs_, uint64_t(args_.first) + pos)) + args_.baseVertex);
-      if (direct_) {
-        slot = vertex - extent_.minVertex;
-      } else {
-        auto [it, inserted] = slots_.try_emplace(vertex, slotReady_.size());
-        slot = it->second;
-        if (inserted) {
-          slotReady_.push_back(false);
-          shaded_.resize(shaded_.size() + size_t(layout_.floatCount), 0.0f);
-        }
+    auto [vertex, slot] = vertexAt(pos);
+    if (!direct_) {
+      auto [it, inserted] = slots_.try_emplace(vertex, scratch_.state.size());
+      slot = it->second;
+      if (inserted) {
+        scratch_.state.push_back(kUnused);
+        scratch_.shaded.resize(std::max(scratch_.shaded.size(), (slot + 1) * size_t(layout_.floatCount)));
+        scratch_.codes.resize(std::max(scratch_.codes.size(), (slot + 1) * 2));
       }
     }
-    if (!slotReady_[slot]) {
-      shadeVertex(vertex, shaded_.data() + slot * size_t(layout_.floatCount));
-      slotReady_[slot] = true;
+    if (scratch_.state[slot] != kShaded) {
+      shadeVertex(vertex, slot);
+      scratch_.state[slot] = kShaded;
+      ++stats_.verticesShaded;
     }
     return slot;
   }
 
-  void shadeVertex(uint32_t vertex, float* out) {
+  // Runs the vertex shader for `vertex` into `slot`, with its clip codes.
+  void shadeVertex(uint32_t vertex, size_t slot) const {
     VertexInput<VertexLanes> in;
     fetcher_.fetch(vertex, instance_, args_.firstInstance, in);
     VertexOutput<VertexLanes> o;
     shaders_.table->vertex(shaders_.vertexShader, in, o);
-    ++stats_.verticesShaded;
+    float* out = scratch_.shaded.data() + slot * size_t(layout_.floatCount);
     out[0] = o.position.x[0];
     out[1] = o.position.y[0];
     out[2] = o.position.z[0];
@@ -213,6 +300,8 @@ class DrawContext {
       out[layout_.clipDistanceOffset() + k] = o.clipDistances[size_t(k)][0];
     }
     out[layout_.pointSizeOffset()] = o.pointSize[0];
+    scratch_.codes[slot * 2] = planes_.outsideCode(out);
+    scratch_.codes[slot * 2 + 1] = planes_.clipCode(out);
   }
 
   void runSegment(uint32_t begin, uint32_t count) {
@@ -222,7 +311,7 @@ class DrawContext {
                                    for (int i = 0; i < p.vertexCount; ++i) slot[i] = slotAt(begin + p.v[i]);
                                    const float* v[3];
                                    for (int i = 0; i < p.vertexCount; ++i)
-                                     v[i] = shaded_.data() + slot[i] * size_t(layout_.floatCount);
+                                     v[i] = scratch_.shaded.data() + slot[i] * size_t(layout_.floatCount);
                                    ++stats_.primitivesAssembled;
                                    stats_.verticesReferenced += uint64_t(p.vertexCount);
                                    interp_.primitiveId = primitiveId_++;
@@ -233,58 +322,130 @@ class DrawContext {
                                        return;
                                      }
                                    }
-                                   if (p.vertexCount == 3)
-                                     drawTriangle(v);
-                                   else if (p.vertexCount == 2)
+                                   if (p.vertexCount == 3 && parallelSetup_) {
+                                     deferTriangle(slot, slot[p.provoking]);
+                                   } else if (p.vertexCount == 3) {
+                                     TriangleSink sink{*this, stats_, nullptr};
+                                     drawTriangle(v, slot, interp_.primitiveId, interp_.flat, sink);
+                                   } else if (p.vertexCount == 2)
                                      drawLine(v);
                                    else
                                      drawPoint(v[0]);
                                  });
   }
 
-  void drawTriangle(const float* const v[3]) {
-    if (planes_.outsideCode(v[0]) & planes_.outsideCode(v[1]) & planes_.outsideCode(v[2])) {
-      ++stats_.primitivesRejected;
+  // Where set-up triangles go: the reference rasterizer, the batch, or (for
+  // the parallel front end) one part's list; with the counters to use.
+  struct TriangleSink {
+    DrawContext& draw;
+    PipelineStats& stats;
+    SetupPart* part;  // null: the calling thread's path
+  };
+
+  // Trivial reject, clipping and setup of one triangle. Reads only shared
+  // draw state and writes only `sink`, so parts of a draw can run in parallel.
+  void drawTriangle(const float* const v[3], const size_t slot[3], uint32_t primitiveId, const float* flat,
+                    TriangleSink& sink) {
+    const uint32_t* c = scratch_.codes.data();
+    if (c[slot[0] * 2] & c[slot[1] * 2] & c[slot[2] * 2]) {
+      ++sink.stats.primitivesRejected;
       return;
     }
-    const uint32_t clip = planes_.clipCode(v[0]) | planes_.clipCode(v[1]) | planes_.clipCode(v[2]);
+    const uint32_t clip = c[slot[0] * 2 + 1] | c[slot[1] * 2 + 1] | c[slot[2] * 2 + 1];
     if (!clip) {
-      rasterTriangle(v);
+      rasterTriangle(v, primitiveId, flat, sink);
       return;
     }
-    ++stats_.primitivesClipped;
+    ++sink.stats.primitivesClipped;
     ClipVertex poly[geometry::kMaxClippedVertices]{};
     ClipVertex scratch[geometry::kMaxClippedVertices];
     for (int i = 0; i < 3; ++i) std::copy(v[i], v[i] + layout_.floatCount, poly[i].f);
     const int n = geometry::clipPolygon(planes_, clip, poly, 3, scratch);
     for (int i = 1; i + 1 < n; ++i) {
       const float* tri[3] = {poly[0].f, poly[i].f, poly[i + 1].f};
-      rasterTriangle(tri);
+      rasterTriangle(tri, primitiveId, flat, sink);
     }
   }
 
-  void rasterTriangle(const float* const v[3]) {
+  void rasterTriangle(const float* const v[3], uint32_t primitiveId, const float* flat, TriangleSink& sink) {
     // Only a degenerate cut can leave w <= 0 after clipping; nothing to draw.
     if (!(v[0][3] > 0.0f && v[1][3] > 0.0f && v[2][3] > 0.0f)) {
-      ++stats_.primitivesCulledArea;
+      ++sink.stats.primitivesCulledArea;
       return;
     }
-    setup::TriangleSetup t;
+    // Binned triangles are set up in place (a TriangleSetup is half a
+    // kilobyte with its varyings); a slot is kept only on success.
+    setup::TriangleSetup local;
+    BinnedTriangle* b = nullptr;
+    if (sink.part) {
+      b = &sink.part->next();
+    } else if (binned_) {
+      b = &scratch_.batch[batchSize_];
+    }
+    setup::TriangleSetup& t = b ? b->setup : local;
     switch (setup::setupTriangle(setup_, v, t)) {
-      case setup::SetupResult::CulledFace: ++stats_.primitivesCulledFace; return;
-      case setup::SetupResult::CulledArea: ++stats_.primitivesCulledArea; return;
+      case setup::SetupResult::CulledFace: ++sink.stats.primitivesCulledFace; return;
+      case setup::SetupResult::CulledArea: ++sink.stats.primitivesCulledArea; return;
       case setup::SetupResult::Ok: break;
     }
-    ++stats_.primitivesRasterized;
-    if (!binned_) {
+    ++sink.stats.primitivesRasterized;
+    if (!b) {
       raster::rasterizeTriangle(t, interp_, rect_, backend_);
       return;
     }
-    BinnedTriangle& b = batch_.emplace_back();
-    b.setup = t;
-    std::copy(interp_.flat, interp_.flat + layout_.varyingCount, b.flat.begin());
-    b.primitiveId = interp_.primitiveId;
+    std::copy(flat, flat + layout_.varyingCount, b->flat.begin());
+    b->primitiveId = primitiveId;
+    if (sink.part) {
+      sink.part->commit();
+      return;
+    }
+    batch_.push_back(&scratch_.batch[batchSize_++]);
     if (batch_.size() == size_t(kTriangleBatch)) flushBatch();
+  }
+
+  // The parallel front end: triangles wait here (their vertices are already
+  // shaded) until a window is full, then are set up in parts in parallel and
+  // go to the batch in submission order.
+  void deferTriangle(const size_t slot[3], size_t provoking) {
+    scratch_.pending.push_back({{uint32_t(slot[0]), uint32_t(slot[1]), uint32_t(slot[2])},
+                                uint32_t(provoking),
+                                interp_.primitiveId});
+    if (scratch_.pending.size() == kSetupWindow) setUpPending();
+  }
+
+  void setUpPending() {
+    std::vector<PendingTriangle>& pending = scratch_.pending;
+    if (pending.empty()) return;
+    // The batch may point into the parts: render it before they are reused.
+    flushBatch();
+    const uint32_t parts = kSetupParts;
+    if (scratch_.parts.size() < parts) scratch_.parts.resize(parts);
+    std::vector<PipelineStats> partStats(parts);
+    const size_t per = (pending.size() + parts - 1) / parts;
+    const size_t stride = size_t(layout_.floatCount);
+    vertexPool_->parallelFor(parts, [&](uint32_t part, int) {
+      SetupPart& out = scratch_.parts[part];
+      out.clear();
+      TriangleSink sink{*this, partStats[part], &out};
+      const size_t end = std::min(pending.size(), (part + 1) * per);
+      for (size_t i = part * per; i < end; ++i) {
+        const PendingTriangle& p = pending[i];
+        const size_t slot[3] = {p.slot[0], p.slot[1], p.slot[2]};
+        const float* v[3];
+        for (int k = 0; k < 3; ++k) v[k] = scratch_.shaded.data() + slot[k] * stride;
+        const float* flat = scratch_.shaded.data() + size_t(p.provoking) * stride + layout_.varyingOffset();
+        drawTriangle(v, slot, p.primitiveId, flat, sink);
+      }
+    });
+    pending.clear();
+    for (uint32_t part = 0; part < parts; ++part) {
+      stats_ += partStats[part];
+      const SetupPart& out = scratch_.parts[part];
+      for (size_t i = 0; i < out.size(); ++i) {
+        batch_.push_back(&out[i]);
+        if (batch_.size() == size_t(kTriangleBatch)) flushBatch();
+      }
+    }
   }
 
   // Renders the batched triangles: binned into screen tiles in submission
@@ -292,12 +453,13 @@ class DrawContext {
   // worker's back end, counters and hierarchical-Z bounds.
   void flushBatch() {
     if (batch_.empty()) return;
+    std::vector<std::vector<uint32_t>>& bins_ = scratch_.bins;
     const int tilesX = (extent_.width + kTileSize - 1) / kTileSize;
     const int tilesY = (extent_.height + kTileSize - 1) / kTileSize;
     bins_.resize(size_t(tilesX) * size_t(tilesY));
     for (auto& bin : bins_) bin.clear();
     for (uint32_t i = 0; i < batch_.size(); ++i) {
-      const setup::PixelRect& r = batch_[i].setup.bounds;
+      const setup::PixelRect& r = batch_[i]->setup.bounds;
       for (int ty = r.y0 / kTileSize; ty <= (r.y1 - 1) / kTileSize; ++ty) {
         for (int tx = r.x0 / kTileSize; tx <= (r.x1 - 1) / kTileSize; ++tx)
           bins_[size_t(ty * tilesX + tx)].push_back(i);
@@ -312,6 +474,7 @@ class DrawContext {
                             workerStats[size_t(w)], true);
     }
     std::vector<output::TileDepthBounds> hiz(static_cast<size_t>(workers));
+    if (scratch_.raster.size() < size_t(workers)) scratch_.raster.resize(size_t(workers));
     auto renderTile = [&](uint32_t tile, int worker) {
       if (bins_[tile].empty()) return;
       const int tx = int(tile) % tilesX, ty = int(tile) / tilesX;
@@ -322,11 +485,12 @@ class DrawContext {
       bounds.reset(fb_.depthStencil, clip.x0, clip.y0);
       raster::InterpolationInfo info = interp_;
       for (const uint32_t i : bins_[tile]) {
-        const BinnedTriangle& b = batch_[i];
+        const BinnedTriangle& b = *batch_[i];
         info.flat = b.flat.data();
         info.primitiveId = b.primitiveId;
         raster::rasterizeTriangleBlocks(b.setup, info, clip, backends[size_t(worker)],
-                                        fb_.depthStencil ? &bounds : nullptr, laneWidth_, stats);
+                                        fb_.depthStencil ? &bounds : nullptr, laneWidth_,
+                                        scratch_.raster[size_t(worker)], stats);
       }
     };
     if (pool_) {
@@ -335,6 +499,7 @@ class DrawContext {
       for (uint32_t tile = 0; tile < bins_.size(); ++tile) renderTile(tile, 0);
     }
     for (const PipelineStats& s : workerStats) stats_ += s;
+    batchSize_ = 0;
     batch_.clear();
   }
 
@@ -392,17 +557,18 @@ class DrawContext {
   int laneWidth_ = 4;
   ProvokingVertex provoking_ = ProvokingVertex::Last;
 
+  DrawScratch& scratch_;
   uint32_t instance_ = 0;
   uint32_t primitiveId_ = 0;
   bool direct_ = true;
-  std::vector<float> shaded_;
-  std::vector<bool> slotReady_;
   std::unordered_map<uint32_t, size_t> slots_;
+  pipeline::ThreadPool* vertexPool_ = nullptr;  // set when vertices are shaded in parallel
 
   bool binned_ = false;                   // triangles go to the tiled back end (the fast path)
   pipeline::ThreadPool* pool_ = nullptr;  // set when the tiles render in parallel
-  std::vector<BinnedTriangle> batch_;
-  std::vector<std::vector<uint32_t>> bins_;  // per tile: indices into batch_, in submission order
+  size_t batchSize_ = 0;                     // triangles set up in scratch_.batch
+  std::vector<const BinnedTriangle*> batch_;  // what the next flush renders, in submission order
+  bool parallelSetup_ = false;                // triangles go through setUpPending
 };
 
 }  // namespace
@@ -479,8 +645,9 @@ void Renderer::draw(const Framebuffer& target, const PipelineState& state, const
                     const ShaderSet& shaders, const DrawArgs& args) {
   const pipeline::DrawExtent extent = pipeline::validateDraw(target, state, inputs, shaders, args);
   if (args.count == 0 || args.instanceCount == 0) return;
+  if (!scratch_) scratch_ = std::make_unique<DrawScratch>();
   DrawContext(target, state, inputs, shaders, args, extent, stats_, pool_.get(), path_ == RenderPath::Fast,
-              laneWidth_)
+              laneWidth_, *scratch_)
       .run();
 }
 

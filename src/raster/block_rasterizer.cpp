@@ -11,6 +11,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include "raster/rasterizer.hpp"
 #include "setup/interpolation.hpp"
@@ -85,7 +86,8 @@ void shadeSpan(const setup::TriangleSetup& t, const InterpolationInfo& info, con
 
 void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationInfo& info,
                              const setup::PixelRect& tile, output::FragmentBackend& backend,
-                             output::TileDepthBounds* hiz, int laneWidth, PipelineStats& stats) {
+                             output::TileDepthBounds* hiz, int laneWidth, BlockRasterScratch& scratch,
+                             PipelineStats& stats) {
   constexpr int64_t kHalf = kSubpixelOne / 2;
   const setup::PixelRect r{std::max(t.bounds.x0, tile.x0), std::max(t.bounds.y0, tile.y0),
                            std::min(t.bounds.x1, tile.x1), std::min(t.bounds.y1, tile.y1)};
@@ -107,16 +109,15 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
   DepthRange range{};
   if (useHiZ) range = depthRange(t, backend);
 
-  FragmentInput<FragmentLanes> in;
-  in.frontFacing = t.frontFacing;
-  in.primitiveId = info.primitiveId;
+  FragmentInput<FragmentLanes>& in = scratch.in4;
+  FragmentInput<Float<8>>& in8 = scratch.in8;
+  FragmentInput<Float<16>>& in16 = scratch.in16;
+  in.frontFacing = in8.frontFacing = in16.frontFacing = t.frontFacing;
+  in.primitiveId = in8.primitiveId = in16.primitiveId = info.primitiveId;
   const bool spans = laneWidth > 4 && backend.spans();
-  FragmentInput<Float<8>> in8;
-  FragmentInput<Float<16>> in16;
-  in8.frontFacing = in16.frontFacing = t.frontFacing;
-  in8.primitiveId = in16.primitiveId = info.primitiveId;
-  const SpanOffsets<8> offsets8(stepX, stepY);
-  const SpanOffsets<16> offsets16(stepX, stepY);
+  // Computed on the first span: most triangles of a dense mesh have none.
+  std::optional<SpanOffsets<8>> offsets8;
+  std::optional<SpanOffsets<16>> offsets16;
 
   for (int by = r.y0 & ~(kBlockSize - 1); by < r.y1; by += kBlockSize) {
     for (int bx = r.x0 & ~(kBlockSize - 1); bx < r.x1; bx += kBlockSize) {
@@ -175,14 +176,18 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
           const int shift = (qy - by) * kBlockSize;
           if (laneWidth == 16) {
             const uint32_t coverage = spanCoverage<16>(mask, shift);
-            if (coverage) shadeSpan<16>(t, info, offsets16, e, bx, qy, coverage, in16, backend);
+            if (coverage) {
+              if (!offsets16) offsets16.emplace(stepX, stepY);
+              shadeSpan<16>(t, info, *offsets16, e, bx, qy, coverage, in16, backend);
+            }
           } else {
             for (int half = 0; half < 2; ++half) {
               const uint32_t coverage = spanCoverage<8>(mask, shift + 4 * half);
               if (!coverage) continue;
               int64_t eh[3];
               for (int i = 0; i < 3; ++i) eh[i] = e[i] + 4 * half * stepX[i];
-              shadeSpan<8>(t, info, offsets8, eh, bx + 4 * half, qy, coverage, in8, backend);
+              if (!offsets8) offsets8.emplace(stepX, stepY);
+              shadeSpan<8>(t, info, *offsets8, eh, bx + 4 * half, qy, coverage, in8, backend);
             }
           }
           for (int i = 0; i < 3; ++i) quadRow[i] += 2 * stepY[i];

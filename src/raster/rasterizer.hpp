@@ -33,12 +33,22 @@ void rasterizeTriangle(const setup::TriangleSetup& t, const InterpolationInfo& i
 // where the back end allows it, blocks whose stored depths the triangle's
 // depth range cannot pass are rejected before interpolation (`hiz` holds the
 // tile's block bounds; may be null).
+// Per-thread storage of the fast rasterizer, kept between triangles: the
+// fragment inputs at each width are 0.5 to 2 KiB, too much to clear for
+// every small triangle.
+struct BlockRasterScratch {
+  FragmentInput<Float<4>> in4;
+  FragmentInput<Float<8>> in8;
+  FragmentInput<Float<16>> in16;
+};
+
 // `laneWidth` (4, 8 or 16) is how many lanes the fragment stages run at once:
 // 4 shades quad by quad, 8 and 16 two and four quads side by side where the
 // back end has spans.
 void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationInfo& info,
                              const setup::PixelRect& tile, output::FragmentBackend& backend,
-                             output::TileDepthBounds* hiz, int laneWidth, PipelineStats& stats);
+                             output::TileDepthBounds* hiz, int laneWidth, BlockRasterScratch& scratch,
+                             PipelineStats& stats);
 
 struct LineContext {
   setup::ViewportTransform viewport;

@@ -36,6 +36,7 @@ struct DrawArgs {
 namespace pipeline {
 class ThreadPool;
 }
+struct DrawScratch;
 
 // Which implementation rasterizes triangles and runs the per-fragment stages.
 // Both give the same pixels and the same statistics (except the fast path's
@@ -89,6 +90,7 @@ class Renderer {
   RenderPath path_ = RenderPath::Fast;
   int laneWidth_ = 8;
   std::unique_ptr<pipeline::ThreadPool> pool_;
+  std::unique_ptr<DrawScratch> scratch_;
 };
 
 // The thread count a Renderer(0) uses: TESSERA_THREADS, else the hardware's.
