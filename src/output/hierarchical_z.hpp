@@ -67,6 +67,22 @@ class TileDepthBounds {
     x0_ = x0;
     y0_ = y0;
     known_.fill(false);
+    tileKnown_ = false;
+  }
+
+  // Bounds over the whole tile (the level above the blocks).
+  DepthBounds tile() {
+    if (!tileKnown_) {
+      tile_ = {~0u, 0};
+      for (int by = 0; by < kTileBlocks; ++by) {
+        for (int bx = 0; bx < kTileBlocks; ++bx) {
+          const DepthBounds b = get(bx, by);
+          tile_ = {std::min(tile_.lo, b.lo), std::max(tile_.hi, b.hi)};
+        }
+      }
+      tileKnown_ = true;
+    }
+    return tile_;
   }
 
   // Bounds of block (bx, by) of the tile (0..kTileBlocks-1), from the depth
@@ -84,6 +100,7 @@ class TileDepthBounds {
   // it overwrote all 64 pixels, else the old bounds widened to include them.
   void update(int bx, int by, const BlockDepthWrites& w) {
     if (w.count == 0) return;
+    tileKnown_ = false;
     const size_t i = size_t(by * kTileBlocks + bx);
     if (w.count == kBlockSize * kBlockSize) {
       bounds_[i] = {w.lo, w.hi};
@@ -112,6 +129,8 @@ class TileDepthBounds {
   DepthStencilTarget* ds_ = nullptr;
   int x0_ = 0, y0_ = 0;
   std::array<bool, kTileBlocks * kTileBlocks> known_{};
+  bool tileKnown_ = false;
+  DepthBounds tile_{};
   std::array<DepthBounds, kTileBlocks * kTileBlocks> bounds_{};
 };
 

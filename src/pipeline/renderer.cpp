@@ -101,11 +101,11 @@ class SetupPart {
 // Storage that outlives a draw, so that consecutive draws reuse it instead of
 // allocating (and page-faulting in) tens of megabytes each time.
 struct DrawScratch {
-  std::vector<float> shaded;     // post-transform vertices, ClipVertex layout, by slot
-  std::vector<uint32_t> codes;   // per slot: outside code, clip code (geometry/clipper.hpp)
-  std::vector<uint8_t> state;    // per slot: kUnused, kNeeded, kShaded
-  std::vector<BinnedTriangle> batch;            // kTriangleBatch triangles for the tiles
-  std::vector<std::vector<uint32_t>> bins;      // per tile: indices into batch, in submission order
+  std::vector<float> shaded;                       // post-transform vertices, ClipVertex layout, by slot
+  std::vector<uint32_t> codes;                     // per slot: outside code, clip code (geometry/clipper.hpp)
+  std::vector<uint8_t> state;                      // per slot: kUnused, kNeeded, kShaded
+  std::vector<BinnedTriangle> batch;               // kTriangleBatch triangles for the tiles
+  std::vector<std::vector<uint32_t>> bins;         // per tile: indices into batch, in submission order
   std::vector<raster::BlockRasterScratch> raster;  // per worker
   std::vector<PendingTriangle> pending;
   std::vector<SetupPart> parts;  // kSetupParts
@@ -114,8 +114,8 @@ struct DrawScratch {
 namespace {
 
 enum : uint8_t { kUnused = 0, kNeeded = 1, kShaded = 2 };
-constexpr size_t kSetupWindow = 16384;  // triangles the parallel front end sets up at once
-constexpr uint32_t kSetupParts = 16;    // in this many parts (any thread count gives the same result)
+constexpr size_t kSetupWindow = 16384;   // triangles the parallel front end sets up at once
+constexpr uint32_t kSetupParts = 16;     // in this many parts (any thread count gives the same result)
 constexpr uint32_t kVertexChunk = 2048;  // vertices per parallel vertex-shading task
 
 // Everything one draw needs, set up once.
@@ -123,7 +123,8 @@ class DrawContext {
  public:
   DrawContext(const Framebuffer& fb, const PipelineState& state, const VertexInputs& inputs,
               const ShaderSet& shaders, const DrawArgs& args, const pipeline::DrawExtent& extent,
-              PipelineStats& stats, pipeline::ThreadPool* pool, bool fast, int laneWidth, DrawScratch& scratch)
+              PipelineStats& stats, pipeline::ThreadPool* pool, bool fast, int laneWidth,
+              DrawScratch& scratch)
       : fb_(fb),
         state_(state),
         inputs_(inputs),
@@ -238,9 +239,11 @@ class DrawContext {
   }
 
   void markSegment(uint32_t begin, uint32_t count) {
-    geometry::assemblePrimitives(state_.topology, count, provoking_, [&](const geometry::AssembledPrimitive& p) {
-      for (int i = 0; i < p.vertexCount; ++i) scratch_.state[vertexAt(begin + p.v[i]).second] = kNeeded;
-    });
+    geometry::assemblePrimitives(state_.topology, count, provoking_,
+                                 [&](const geometry::AssembledPrimitive& p) {
+                                   for (int i = 0; i < p.vertexCount; ++i)
+                                     scratch_.state[vertexAt(begin + p.v[i]).second] = kNeeded;
+                                 });
   }
 
   // Shades every slot marked kNeeded, in chunks spread over the threads. Each
@@ -564,9 +567,9 @@ class DrawContext {
   std::unordered_map<uint32_t, size_t> slots_;
   pipeline::ThreadPool* vertexPool_ = nullptr;  // set when vertices are shaded in parallel
 
-  bool binned_ = false;                   // triangles go to the tiled back end (the fast path)
-  pipeline::ThreadPool* pool_ = nullptr;  // set when the tiles render in parallel
-  size_t batchSize_ = 0;                     // triangles set up in scratch_.batch
+  bool binned_ = false;                       // triangles go to the tiled back end (the fast path)
+  pipeline::ThreadPool* pool_ = nullptr;      // set when the tiles render in parallel
+  size_t batchSize_ = 0;                      // triangles set up in scratch_.batch
   std::vector<const BinnedTriangle*> batch_;  // what the next flush renders, in submission order
   bool parallelSetup_ = false;                // triangles go through setUpPending
 };

@@ -80,8 +80,14 @@ void ColorTarget::write(int x, int y, Vec4f c) {
 
 void ColorTarget::clear(Vec4f c) {
   write(0, 0, c);
-  const uint32_t bpp = bytesPerPixel();
-  for (size_t i = bpp; i < data_.size(); i += bpp) std::memcpy(data_.data() + i, data_.data(), bpp);
+  // Copy the converted pixel over the rest in doubling runs: a handful of
+  // large copies instead of one small copy per pixel.
+  size_t filled = bytesPerPixel();
+  while (filled < data_.size()) {
+    const size_t n = std::min(filled, data_.size() - filled);
+    std::memcpy(data_.data() + filled, data_.data(), n);
+    filled += n;
+  }
 }
 
 std::vector<uint8_t> ColorTarget::toRGBA8() const {

@@ -107,7 +107,25 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
 
   const bool useHiZ = hiz && backend.hierarchicalZ();
   DepthRange range{};
-  if (useHiZ) range = depthRange(t, backend);
+  if (useHiZ) {
+    range = depthRange(t, backend);
+    // The level above the blocks: the triangle covers all of r and fails
+    // against the whole tile's bounds. Counted as the blocks would be.
+    bool inside = true;
+    for (int i = 0; i < 3 && inside; ++i) {
+      const int64_t c00 = edgeAt(i, r.x0, r.y0), c10 = c00 + stepX[i] * (r.x1 - 1 - r.x0);
+      const int64_t c01 = c00 + stepY[i] * (r.y1 - 1 - r.y0), c11 = c10 + stepY[i] * (r.y1 - 1 - r.y0);
+      inside = std::min({c00, c10, c01, c11}) >= minInside[i];
+    }
+    if (inside && output::rejectsBlock(backend.depthCompare(), range.lo, range.hi, hiz->tile())) {
+      const uint64_t blocksX = uint64_t((r.x1 - 1) / kBlockSize - r.x0 / kBlockSize + 1);
+      const uint64_t blocksY = uint64_t((r.y1 - 1) / kBlockSize - r.y0 / kBlockSize + 1);
+      stats.blocksRasterized += blocksX * blocksY;
+      stats.blocksRejectedHiZ += blocksX * blocksY;
+      backend.rejectFragments(uint32_t((r.x1 - r.x0) * (r.y1 - r.y0)));
+      return;
+    }
+  }
 
   FragmentInput<FragmentLanes>& in = scratch.in4;
   FragmentInput<Float<8>>& in8 = scratch.in8;

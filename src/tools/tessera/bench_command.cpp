@@ -30,6 +30,8 @@ struct BenchOptions {
   bool json = false;
   bool stats = false;
   std::string size;
+  std::string path;  // "fast" / "reference"; empty: the renderer's default (TESSERA_PATH)
+  int lanes = 0;     // 4, 8, 16; 0: the renderer's default (TESSERA_LANES)
 };
 
 // Frame times in milliseconds; the median of an even count is the mean of the middle two, as glpeer's.
@@ -91,17 +93,30 @@ int runBench(BenchOptions options) {
   // The header goes where glpeer's renderer lines go: stdout for the table, stderr with --json, so that
   // --json output is one JSON object per line and nothing else.
   std::FILE* info = options.json ? stderr : stdout;
-  std::fprintf(info, "renderer: %s; threads: %d; target: %dx%d RGBA8 + D32F; frames: %d warm-up + %d timed\n",
-               kRendererName, options.threads, sizes.width, sizes.height, options.warmup, options.frames);
+  {
+    Renderer probe(1);
+    const bool reference =
+        options.path.empty() ? probe.path() == RenderPath::Reference : options.path == "reference";
+    const int lanes = options.lanes ? options.lanes : probe.laneWidth();
+    std::fprintf(
+        info,
+        "renderer: %s; path: %s; lanes: %d; threads: %d; target: %dx%d RGBA8 + D32F; frames: %d warm-up + "
+        "%d timed\n",
+        kRendererName, reference ? "reference" : "fast", lanes, options.threads, sizes.width, sizes.height,
+        options.warmup, options.frames);
+  }
   std::fflush(info);
 
   for (const std::string& id : ids) {
     std::unique_ptr<bench::Workload> workload = bench::makeWorkload(id, sizes);  // setup: not timed
     workload->setThreads(options.threads);
+    if (!options.path.empty())
+      workload->renderer().setPath(options.path == "reference" ? RenderPath::Reference : RenderPath::Fast);
+    if (options.lanes) workload->renderer().setLaneWidth(options.lanes);
     for (int i = 0; i < options.warmup; ++i) workload->renderFrame();
     FrameTimes times;
     for (int i = 0; i < options.frames; ++i) {
-      // The reference path is synchronous: when renderFrame returns, every pixel of the frame is written.
+      // Draws are synchronous: when renderFrame returns, every pixel of the frame is written.
       const auto t0 = std::chrono::steady_clock::now();
       workload->renderFrame();
       const auto t1 = std::chrono::steady_clock::now();
@@ -156,6 +171,10 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--stats", options->stats,
                 "Print the pipeline statistics of each workload's last frame (stderr with --json)");
   cmd->add_option("--size", options->size, "Target size WxH (default 1920x1080; W4 keeps its sphere)");
+  cmd->add_option("--path", options->path, "Renderer path: fast (default) or reference (TESSERA_PATH)")
+      ->check(CLI::IsMember({"fast", "reference"}));
+  cmd->add_option("--lanes", options->lanes, "Fast-path lane width: 4, 8 or 16 (default 8, TESSERA_LANES)")
+      ->check(CLI::IsMember({4, 8, 16}));
   cmd->callback([options, &exitCode] { exitCode = runBench(*options); });
 }
 
