@@ -175,8 +175,47 @@ template <class F> struct Taps {
   int nx = 1, ny = 1, nz = 1;
 };
 
+// RGBA8 footprints of 2D (and cube / array) lookups without a border: the
+// taps' texel words are collected per lane, then each tap's four channels are
+// converted for all lanes at once (c / 255, as texel::decode and its table).
+template <class F>
+void gatherRgba8Words(const Texture& tex, const Sampler& smp, const Taps<F>& t, Vec4<F>* out) {
+  constexpr int N = kLanes<F>;
+  using Words = simd::detail::VectorOf<uint32_t, N>;
+  using Ints = simd::detail::VectorOf<int32_t, N>;
+  alignas(64) uint32_t words[4][N];
+  const uint8_t* data = tex.data();
+  for (int i = 0; i < N; ++i) {
+    const TextureLevel& l = tex.levelUnchecked(get(t.level, i));
+    const uint8_t* base = data + l.offset + l.layerBytes * size_t(get(t.layer, i));
+    int xs[2], ys[2];
+    for (int k = 0; k < t.nx; ++k) xs[k] = wrap(get(t.x0, i) + k, l.width, smp.addressU);
+    for (int k = 0; k < t.ny; ++k) ys[k] = wrap(get(t.y0, i) + k, l.height, smp.addressV);
+    for (int ky = 0; ky < t.ny; ++ky) {
+      const uint8_t* row = base + size_t(ys[ky]) * l.rowBytes;
+      for (int kx = 0; kx < t.nx; ++kx) std::memcpy(&words[ky * t.nx + kx][i], row + size_t(xs[kx]) * 4, 4);
+    }
+  }
+  for (int tap = 0; tap < t.nx * t.ny; ++tap) {
+    Words w;
+    std::memcpy(&w, words[tap], sizeof(w));
+    F* channels[4] = {&out[tap].x, &out[tap].y, &out[tap].z, &out[tap].w};
+    for (int c = 0; c < 4; ++c) {
+      const Ints bytes = Ints((w >> uint32_t(8 * c)) & 0xffu);
+      *channels[c] = F::fromVector(__builtin_convertvector(bytes, typename F::Vec)) / F(255.0f);
+    }
+  }
+}
+
 template <TextureFormat Fmt, class F>
 void gatherAs(const Texture& tex, const Sampler& smp, const Taps<F>& t, Vec4<F>* out) {
+  if constexpr (Fmt == TextureFormat::RGBA8_UNorm && kLanes < F >> 1) {
+    if (t.nz == 1 && smp.addressU != AddressMode::ClampToBorder &&
+        smp.addressV != AddressMode::ClampToBorder) {
+      gatherRgba8Words(tex, smp, t, out);
+      return;
+    }
+  }
   const uint8_t* data = tex.data();
   const size_t bpp = size_t(tex.formatInfo().bytesPerTexel);
   for (int i = 0; i < kLanes<F>; ++i) {
