@@ -357,14 +357,17 @@ TEST(SamplerCube, FaceSelectionAndFaceCoordinates) {
   EXPECT_EQ(at3(0, 0, -0.0f), 40.0f);
 }
 
-TEST(SamplerCube, EdgesClampPerFace) {
+TEST(SamplerCube, EdgesAreSeamless) {
   const Texture t = faceTexture();
-  // Near the +X face's s = 0 edge, a Repeat sampler would wrap to column 1; faces clamp to edge.
-  const float v = sampleLevel(t, Sampler::bilinear(AddressMode::Repeat), Vec3f(1, 0, 0.999f), 0.0f).x;
-  EXPECT_EQ(v, 1.0f);  // column 0 only: (0 + 2) / 2 across the rows at t = 0.5
-  const float corner =
-      sampleLevel(t, Sampler::bilinear(AddressMode::Repeat), Vec3f(1, 0.999f, 0.999f), 0.0f).x;
-  EXPECT_EQ(corner, 0.0f);  // the corner texel alone
+  // Near the +X face's s = 0 edge (rz = +1) the footprint's left column is the +Z face's right column
+  // (texels 41, 43), whatever the sampler's address mode: cube_seam_test.cpp has the full story.
+  for (AddressMode mode : {AddressMode::Repeat, AddressMode::ClampToEdge, AddressMode::ClampToBorder}) {
+    const float v = sampleLevel(t, Sampler::bilinear(mode), Vec3f(1, 0, 0.999f), 0.0f).x;
+    const float u = (-0.999f + 1.0f) * 0.5f * 2.0f - 0.5f;  // texel-space s - 1/2 on +X
+    const float w = u - std::floor(u);
+    const float top = 41.0f + (0.0f - 41.0f) * w, bottom = 43.0f + (2.0f - 43.0f) * w;
+    EXPECT_EQ(v, top + (bottom - top) * 0.5f);
+  }
 }
 
 TEST(SamplerCube, LodFromDirectionDerivatives) {

@@ -45,14 +45,20 @@
 //   y, over x; a -0 component counts as positive), (s, t) = ((sc / |ma| + 1) / 2, (tc / |ma| + 1) / 2)
 //   on face +X (-rz, -ry), -X (rz, -ry), +Y (rx, rz), -Y (rx, -rz), +Z (rx, -ry), -Z (-rx, -ry).
 //   Derivatives of (s, t) come from those of the direction with the quotient rule on the fragment's own
-//   face. Seams: each face is filtered alone with ClampToEdge in s and t whatever the sampler says
-//   (OpenGL without TEXTURE_CUBE_MAP_SEAMLESS); seamless filtering across faces is not implemented.
+//   face. Filtering is seamless (OpenGL 4.6 section 8.13.1 with TEXTURE_CUBE_MAP_SEAMLESS, and Vulkan's
+//   cube edge handling): the sampler's address modes do not apply; a linear footprint that crosses a
+//   face's edge reads the texels beyond it from the adjacent face (the edge mapping follows table 8.19,
+//   computed exactly in integers, see cubeNeighbour), and at a cube corner, where only three faces meet,
+//   the missing fourth texel is the mean of the three others (after depth comparison, for
+//   sampleCompare). Point sampling clamps to the face. Every mip level and anisotropic probe is
+//   filtered so; probes that leave the face by more than a texel read the one-texel ring around it.
 // Depth comparison (section 8.23.1): the texture must have a depth format and the sampler
 //   compareEnable; each tap becomes 1 if `ref compareOp texel` else 0 (ref clamped to [0, 1] for D16
 //   and D24), then those are filtered: Linear = 2x2 percentage-closer filtering. Sampling a depth texture
 //   without comparison returns (d, 0, 0, 1).
 #pragma once
 
+#include <algorithm>
 #include <concepts>
 #include <cstdint>
 #include <type_traits>
@@ -173,7 +179,26 @@ inline int wrap(int c, int size, AddressMode mode) {
 template <class F> struct Taps {
   IntT<F> level, layer, x0, y0, z0;
   int nx = 1, ny = 1, nz = 1;
+  bool cubeSeamless = false;  // a cube face's taps: those beyond an edge come from the adjacent face
 };
+
+// Texel (x, y) of slice z of one layer (base = the layer's first byte), all in range.
+template <TextureFormat Fmt>
+Vec4f loadTexel(const uint8_t* base, const TextureLevel& l, size_t bpp, int x, int y, int z) {
+  if constexpr (isCompressedFormat(Fmt)) {
+    // BC textures are 2D, cube or array (z is 0): decode only this texel of its block.
+    return texel::decodeBlockTexel<Fmt>(base, l.rowBytes, x, y);
+  } else {
+    return texel::decode(Fmt, base + size_t(z) * l.sliceBytes + size_t(y) * l.rowBytes + size_t(x) * bpp);
+  }
+}
+
+template <class F> void putTexel(Vec4<F>& out, int lane, const Vec4f& v) {
+  put(out.x, lane, v.x);
+  put(out.y, lane, v.y);
+  put(out.z, lane, v.z);
+  put(out.w, lane, v.w);
+}
 
 template <TextureFormat Fmt, class F>
 void gatherAs(const Texture& tex, const Sampler& smp, const Taps<F>& t, Vec4<F>* out) {
@@ -190,31 +215,118 @@ void gatherAs(const Texture& tex, const Sampler& smp, const Taps<F>& t, Vec4<F>*
     for (int kz = 0; kz < t.nz; ++kz) {
       for (int ky = 0; ky < t.ny; ++ky) {
         for (int kx = 0; kx < t.nx; ++kx, ++tap) {
-          Vec4f v;
-          if (xs[kx] < 0 || ys[ky] < 0 || zs[kz] < 0) {
-            v = smp.borderColor;
-          } else if constexpr (isCompressedFormat(Fmt)) {
-            // BC textures are 2D, cube or array (z is 0): decode only this texel of its block.
-            v = texel::decodeBlockTexel<Fmt>(base, l.rowBytes, xs[kx], ys[ky]);
-          } else {
-            v = texel::decode(Fmt, base + size_t(zs[kz]) * l.sliceBytes + size_t(ys[ky]) * l.rowBytes +
-                                       size_t(xs[kx]) * bpp);
-          }
-          put(out[tap].x, i, v.x);
-          put(out[tap].y, i, v.y);
-          put(out[tap].z, i, v.z);
-          put(out[tap].w, i, v.w);
+          const bool border = xs[kx] < 0 || ys[ky] < 0 || zs[kz] < 0;
+          putTexel(out[tap], i,
+                   border ? smp.borderColor : loadTexel<Fmt>(base, l, bpp, xs[kx], ys[ky], zs[kz]));
         }
       }
     }
   }
 }
 
-// One switch per lookup picks a loop with the format's decoding inlined.
-template <class F> void gather(const Texture& tex, const Sampler& smp, const Taps<F>& t, Vec4<F>* out) {
+// ---- seamless cube-map taps (OpenGL 4.6 section 8.13.1, TEXTURE_CUBE_MAP_SEAMLESS; Vulkan's only mode) ----
+// Table 8.19 as integer axes: face f has major axis `major` (r[major] = majorSign * |ma|) and
+// sc = sSign * r[sAxis], tc = tSign * r[tAxis].
+struct CubeFaceAxes {
+  int major, majorSign, sAxis, sSign, tAxis, tSign;
+};
+inline constexpr CubeFaceAxes kCubeFaceAxes[6] = {
+    {0, +1, 2, -1, 1, -1},  // +X: sc = -rz, tc = -ry
+    {0, -1, 2, +1, 1, -1},  // -X: sc = +rz, tc = -ry
+    {1, +1, 0, +1, 2, +1},  // +Y: sc = +rx, tc = +rz
+    {1, -1, 0, +1, 2, -1},  // -Y: sc = +rx, tc = -rz
+    {2, +1, 0, +1, 1, -1},  // +Z: sc = +rx, tc = -ry
+    {2, -1, 0, -1, 1, -1},  // -Z: sc = -rx, tc = -ry
+};
+
+// The texel (face, x, y) of an n x n level that lies one texel beyond exactly one edge of its face
+// (x or y in {-1, n}), moved to the face it lies on. Texel centres are points of an integer lattice in
+// half-texel units: on face f, r[major] = majorSign * n, r[sAxis] = sSign * (2x + 1 - n) and
+// r[tAxis] = tSign * (2y + 1 - n). A texel one beyond an edge has one component at +-(n + 1); folding
+// it onto the cube (that component to +-n, the old major one to +-(n - 1)) gives the centre of the
+// adjacent face's edge texel, which table 8.19 turns back into (face', x', y'). Exact in integers, and
+// by construction the same face layout the direction lookup uses.
+inline void cubeNeighbour(int& face, int& x, int& y, int n) {
+  const CubeFaceAxes& a = kCubeFaceAxes[face];
+  int r[3];
+  r[a.major] = a.majorSign * n;
+  r[a.sAxis] = a.sSign * (2 * x + 1 - n);
+  r[a.tAxis] = a.tSign * (2 * y + 1 - n);
+  const int k = (x < 0 || x >= n) ? a.sAxis : a.tAxis;  // the component that left the cube
+  const int sign = r[k] < 0 ? -1 : 1;
+  r[k] = sign * n;
+  r[a.major] = a.majorSign * (n - 1);
+  face = 2 * k + (sign < 0 ? 1 : 0);
+  const CubeFaceAxes& b = kCubeFaceAxes[face];
+  x = (b.sSign * r[b.sAxis] + n - 1) / 2;
+  y = (b.tSign * r[b.tAxis] + n - 1) / 2;
+}
+
+// The taps of a cube lookup (t.layer is the face). Nearest (one tap): clamped to the face, as a point
+// sample never needs a neighbour (s, t in [0, 1] reach texel n only at exactly 1). Linear (2 x 2):
+// x0, y0 are first clamped to [-1, n - 1] (only anisotropic probes reach further, and they then read
+// the one-texel ring), each tap beyond one edge is read from the adjacent face, and a tap beyond two
+// edges (a cube corner, where only three faces meet) is reported in `corner` (its index 0..3, else -1)
+// for the caller to replace by the mean of the other three once they are final (after depth
+// comparison), as OpenGL recommends and Vulkan allows.
+template <TextureFormat Fmt, class F>
+void gatherCubeAs(const Texture& tex, const Taps<F>& t, Vec4<F>* out, IntT<F>* corner) {
+  const uint8_t* data = tex.data();
+  const size_t bpp = size_t(tex.formatInfo().bytesPerTexel);
+  for (int i = 0; i < kLanes<F>; ++i) {
+    const TextureLevel& l = tex.levelUnchecked(get(t.level, i));
+    const int n = l.width;
+    const int face0 = get(t.layer, i);
+    const auto load = [&](int face, int x, int y) {
+      return loadTexel<Fmt>(data + l.offset + l.layerBytes * size_t(face), l, bpp, x, y, 0);
+    };
+    if (t.nx == 1) {
+      const int x = std::clamp(get(t.x0, i), 0, n - 1), y = std::clamp(get(t.y0, i), 0, n - 1);
+      putTexel(out[0], i, load(face0, x, y));
+      continue;
+    }
+    const int x0 = std::clamp(get(t.x0, i), -1, n - 1), y0 = std::clamp(get(t.y0, i), -1, n - 1);
+    int cornerTap = -1;
+    for (int tap = 0; tap < 4; ++tap) {
+      int face = face0, x = x0 + (tap & 1), y = y0 + (tap >> 1);
+      const bool outX = x < 0 || x >= n, outY = y < 0 || y >= n;
+      if (outX && outY) {
+        cornerTap = tap;
+        putTexel(out[tap], i, Vec4f(0.0f));
+        continue;
+      }
+      if (outX || outY) cubeNeighbour(face, x, y, n);
+      putTexel(out[tap], i, load(face, x, y));
+    }
+    put(*corner, i, cornerTap);
+  }
+}
+
+// The corner tap (see gatherCubeAs) as the mean of the other three: a + ((b - a) + (c - a)) / 3, which
+// is exactly a when all three are equal (the one requirement OpenGL places on it).
+template <class F> void fillCubeCorner(Vec4<F>* t, const IntT<F>& corner) {
+  for (int k = 0; k < 4; ++k) {
+    const MaskT<F> isCorner = corner == IntT<F>(k);
+    if (!simd::any(isCorner)) continue;
+    const Vec4<F>& a = t[k == 0 ? 1 : 0];
+    const Vec4<F>& b = t[k <= 1 ? 2 : 1];
+    const Vec4<F>& c = t[k == 3 ? 2 : 3];
+    const F third(3.0f);
+    const Vec4<F> mean{a.x + ((b.x - a.x) + (c.x - a.x)) / third, a.y + ((b.y - a.y) + (c.y - a.y)) / third,
+                       a.z + ((b.z - a.z) + (c.z - a.z)) / third, a.w + ((b.w - a.w) + (c.w - a.w)) / third};
+    t[k] = select4<F>(isCorner, mean, t[k]);
+  }
+}
+
+// One switch per lookup picks a loop with the format's decoding inlined. Cube taps report a corner
+// tap per lane in `corner` (gatherCubeAs).
+template <class F>
+void gather(const Texture& tex, const Sampler& smp, const Taps<F>& t, Vec4<F>* out, IntT<F>* corner) {
   switch (tex.format()) {
-#define TESSERA_GATHER_CASE(FMT) \
-  case TextureFormat::FMT: return gatherAs<TextureFormat::FMT, F>(tex, smp, t, out);
+#define TESSERA_GATHER_CASE(FMT)                                                         \
+  case TextureFormat::FMT:                                                               \
+    if (t.cubeSeamless) return gatherCubeAs<TextureFormat::FMT, F>(tex, t, out, corner); \
+    return gatherAs<TextureFormat::FMT, F>(tex, smp, t, out);
     TESSERA_GATHER_CASE(R8_UNorm)
     TESSERA_GATHER_CASE(RG8_UNorm)
     TESSERA_GATHER_CASE(RGBA8_UNorm)
@@ -269,6 +381,8 @@ Vec4<F> filterLevel(const Texture& tex, const Sampler& smp, int dims, Filter fil
   taps.layer = layer;
   taps.y0 = IntT<F>(0);
   taps.z0 = IntT<F>(0);
+  taps.cubeSeamless = tex.type() == TextureType::Cube;
+  IntT<F> corner(-1);
   // Texel-space coordinates, clamped to +-2^30 so that infinities and NaN (-> -2^30) give finite
   // weights and defined texel indices; beyond 2^23 every float is an integer anyway.
   const auto texelSpace = [](F x) { return simd::clamp(x, F(-1073741824.0f), F(1073741824.0f)); };
@@ -279,7 +393,7 @@ Vec4<F> filterLevel(const Texture& tex, const Sampler& smp, int dims, Filter fil
     if (dims >= 2) taps.y0 = toIntClamped(simd::floor(scaled[1]));
     if (dims >= 3) taps.z0 = toIntClamped(simd::floor(scaled[2]));
     Vec4<F> t;
-    gather(tex, smp, taps, &t);
+    gather(tex, smp, taps, &t, &corner);
     if (ref != nullptr) t.x = compareTap(smp.compareOp, *ref, t.x);
     return t;
   }
@@ -296,11 +410,12 @@ Vec4<F> filterLevel(const Texture& tex, const Sampler& smp, int dims, Filter fil
   taps.ny = dims >= 2 ? 2 : 1;
   taps.nz = dims >= 3 ? 2 : 1;
   Vec4<F> t[8];
-  gather(tex, smp, taps, t);
+  gather(tex, smp, taps, t, &corner);
   const int count = taps.nx * taps.ny * taps.nz;
   if (ref != nullptr) {
     for (int k = 0; k < count; ++k) t[k].x = compareTap(smp.compareOp, *ref, t[k].x);
   }
+  if (taps.cubeSeamless) fillCubeCorner(t, corner);
   if (dims == 1) return lerp(t[0], t[1], weight[0]);
   const Vec4<F> near = lerp(lerp(t[0], t[1], weight[0]), lerp(t[2], t[3], weight[0]), weight[1]);
   if (dims == 2) return near;
@@ -455,8 +570,6 @@ Vec4<F> sampleImpl(const Texture& tex, const Sampler& sampler, int coordDims, co
   Vec3<F> p = c, gx = dx ? *dx : Vec3<F>(zero), gy = dy ? *dy : Vec3<F>(zero);
   IntT<F> layer(0);
   int dims = 3;
-  const Sampler* smp = &sampler;
-  Sampler faceSampler;
   switch (tex.type()) {
     case TextureType::Tex1D: dims = 1; break;
     case TextureType::Tex2D: dims = 2; break;
@@ -482,14 +595,11 @@ Vec4<F> sampleImpl(const Texture& tex, const Sampler& sampler, int coordDims, co
         gy = {cubeDerivative(sc, face.sc(*dy), absMa, dAbsY), cubeDerivative(tc, face.tc(*dy), absMa, dAbsY),
               zero};
       }
-      faceSampler = sampler;
-      faceSampler.addressU = faceSampler.addressV = AddressMode::ClampToEdge;
-      smp = &faceSampler;
-      break;
+      break;  // the address modes do not apply: taps beyond a face's edge come from its neighbour
     }
   }
-  if (lod != nullptr) return sampleAtLambda(tex, *smp, dims, p, layer, finalLambda(*smp, *lod), ref);
-  return sampleWithGradients(tex, *smp, dims, p, layer, gx, gy, ref);
+  if (lod != nullptr) return sampleAtLambda(tex, sampler, dims, p, layer, finalLambda(sampler, *lod), ref);
+  return sampleWithGradients(tex, sampler, dims, p, layer, gx, gy, ref);
 }
 
 }  // namespace detail::tex
