@@ -25,7 +25,8 @@
 //
 // Guards (documented departures, so every input gives a finite result): alpha is clamped to at least
 // kMinPbrAlpha (a perfect mirror lit by a point light is a delta, D = 0/0 at N.H = 1); a lane where
-// N . L <= 0 gets no light (its V is never formed); a lane with L = -V (H = 0/0) gets no specular.
+// N . L <= 0 gets no light in shadePbr (f is finite there and multiplied by 0); a lane with L = -V
+// (H = 0/0) gets no specular.
 // metallic and roughness are clamped to [0, 1] as glTF requires of the texture-times-factor values.
 //
 // Ambient and hemisphere lights are not part of glTF: shadePbr lets them light the diffuse part,
