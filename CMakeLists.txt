@@ -26,13 +26,20 @@ find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)  # libjpeg-turbo (docs/adr/0005-jpeg-libjpeg-turbo.md)
 find_package(Threads REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+# Scene loaders (docs/adr/0007-scene-loaders.md): tinygltf and tinyobjloader are compiled from their
+# headers into the library (src/scene/tiny_*_impl.cpp), so only their include paths are needed;
+# tinygltf's JSON parser is nlohmann-json.
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+find_path(TINYOBJLOADER_INCLUDE_DIR tiny_obj_loader.h REQUIRED)
 
 # The library: every .cpp under src/ except tests, benchmarks and the tools.
 file(GLOB_RECURSE TESSERA_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER TESSERA_SOURCES EXCLUDE REGEX "_test\\.cpp$|_bench\\.cpp$|/src/tools/")
 add_library(tessera STATIC ${TESSERA_SOURCES})
 target_include_directories(tessera PUBLIC include PRIVATE src)
-target_link_libraries(tessera PUBLIC PNG::PNG JPEG::JPEG Threads::Threads)
+target_link_libraries(tessera PUBLIC PNG::PNG JPEG::JPEG Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(tessera SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR} ${TINYOBJLOADER_INCLUDE_DIR})
 
 # The command-line tool.
 file(GLOB TESSERA_TOOL_SOURCES CONFIGURE_DEPENDS src/tools/tessera/*.cpp)

@@ -10,6 +10,9 @@ packages=(
   libjpeg62-turbo-dev   # JPEG reading (docs/adr/0005-jpeg-libjpeg-turbo.md)
   libcli11-dev          # the tessera program's command line (docs/adr/0003-cli11.md)
   libfmt-dev
+  libtinygltf-dev       # glTF 2.0 parsing, compiled from its header (docs/adr/0007-scene-loaders.md)
+  nlohmann-json3-dev    # tinygltf's JSON parser
+  libtinyobjloader-dev  # OBJ/MTL parsing, compiled from its header
   libgtest-dev          # tests (docs/adr/0004-googletest-benchmark.md)
   libbenchmark-dev      # micro-benchmarks
   clang-format          # the format check in .ci/run

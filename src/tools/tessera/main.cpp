@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   tessera::cli::addRenderCommand(app, exitCode);
   tessera::cli::addDiffCommand(app, exitCode);
   tessera::cli::addBenchCommand(app, exitCode);
+  tessera::cli::addInfoCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
