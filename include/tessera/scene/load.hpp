@@ -36,6 +36,7 @@
 #include <cstdint>
 #include <string>
 
+#include <tessera/core/error.hpp>
 #include <tessera/scene/scene.hpp>
 
 namespace tessera::scene {
