@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <set>
@@ -92,8 +93,11 @@ template <class V, int N> std::vector<V> group(const std::vector<float>& f) {
 
 // A double from the file as a float, refusing values a float cannot hold (converting them is UB).
 float toFloat(const std::string& file, double v, const std::string& field) {
-  if (!std::isfinite(v) || std::fabs(v) > double(FLT_MAX))
-    fail(ErrorCode::Format, file, field + " " + std::to_string(v) + " is not a finite float");
+  if (!std::isfinite(v) || std::fabs(v) > double(FLT_MAX)) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    fail(ErrorCode::Format, file, field + " " + text + " is not a finite float");
+  }
   return float(v);
 }
 
