@@ -127,7 +127,7 @@ Frame renderWorkload(const std::string& id, int threads) {
 }
 
 TEST(Threading, WorkloadsAreBitIdenticalAtEveryThreadCount) {
-  for (const std::string id : {"W1", "W2", "W4"}) {
+  for (const std::string id : {"W1", "W2", "W4", "W4-MSAA4"}) {
     SCOPED_TRACE(id);
     const Frame reference = renderWorkload(id, 1);
     for (const int threads : kThreadCounts) expectSameFrame(reference, renderWorkload(id, threads), threads);

@@ -64,7 +64,11 @@ void expectEveryPixel(const Image8& image, uint8_t r, uint8_t g, uint8_t b, uint
 }
 
 TEST(Workloads, IdsAndWorkCounts) {
-  EXPECT_EQ(workloadIds(), (std::vector<std::string>{"W1", "W2", "W3", "W4"}));
+  EXPECT_EQ(workloadIds(), (std::vector<std::string>{"W1", "W2", "W3", "W4", "W4-MSAA4"}));
+  const auto msaa = makeWorkload("W4-MSAA4", {64, 36, 8, 16});
+  ASSERT_NE(msaa, nullptr);
+  EXPECT_EQ(msaa->name(), "triangles-1M-msaa4");
+  EXPECT_EQ(msaa->color().samples(), 1);  // the resolved image
   EXPECT_EQ(makeWorkload("W5"), nullptr);
   EXPECT_EQ(makeWorkload("w1"), nullptr);
 

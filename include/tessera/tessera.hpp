@@ -12,9 +12,11 @@
 #include <tessera/math/transform.hpp>
 #include <tessera/math/vec.hpp>
 #include <tessera/pipeline/formats.hpp>
+#include <tessera/pipeline/multisample.hpp>
 #include <tessera/pipeline/renderer.hpp>
 #include <tessera/pipeline/resources.hpp>
 #include <tessera/pipeline/shader.hpp>
 #include <tessera/pipeline/state.hpp>
 #include <tessera/pipeline/stats.hpp>
+#include <tessera/shading/shading.hpp>
 #include <tessera/simd/lanes.hpp>

@@ -24,23 +24,27 @@
 namespace tessera::bench {
 
 Workload::Workload(std::string id, std::string name, std::string unit, double workPerFrame, int width,
-                   int height)
+                   int height, int samples)
     : color_(width, height, ColorFormat::RGBA8_UNorm),
-      depth_(width, height, DepthFormat::D32_Float),
+      depth_(width, height, DepthFormat::D32_Float, samples),
       id_(std::move(id)),
       name_(std::move(name)),
       unit_(std::move(unit)),
       workPerFrame_(workPerFrame) {
   // Workload is neither copyable nor movable, so these pointers stay valid for its lifetime.
-  framebuffer_.colors = {&color_};
+  if (samples > 1)
+    multisampleColor_ = std::make_unique<ColorTarget>(width, height, ColorFormat::RGBA8_UNorm, samples);
+  framebuffer_.colors = {multisampleColor_ ? multisampleColor_.get() : &color_};
   framebuffer_.depthStencil = &depth_;
 }
 
 void Workload::renderFrame() {
   renderer_.resetStats();
-  color_.clear(kClearColor);
+  ColorTarget& target = multisampleColor_ ? *multisampleColor_ : color_;
+  target.clear(kClearColor);
   depth_.clear(1.0f);
   draw();
+  if (multisampleColor_) multisampleColor_->resolveTo(color_);
 }
 
 namespace {
@@ -224,8 +228,10 @@ int checkedSphereSize(int stacks, int slices) {
 
 class SphereWorkload final : public Workload {
  public:
-  SphereWorkload(int width, int height, int stacks, int slices)
-      : Workload("W4", "triangles-1M", "Mtri/s", double(checkedSphereSize(stacks, slices)), width, height),
+  SphereWorkload(int width, int height, int stacks, int slices, int samples = 1)
+      : Workload(samples == 1 ? "W4" : "W4-MSAA" + std::to_string(samples),
+                 samples == 1 ? "triangles-1M" : "triangles-1M-msaa" + std::to_string(samples), "Mtri/s",
+                 double(checkedSphereSize(stacks, slices)), width, height, samples),
         vertices_(Buffer::from(makeSphereVertices(stacks, slices))),
         indices_(Buffer::from(makeSphereIndices(stacks, slices))),
         indexCount_(uint32_t(checkedSphereSize(stacks, slices)) * 3u) {
@@ -385,7 +391,7 @@ Texture makeW3Texture() {
   return texture;
 }
 
-std::vector<std::string> workloadIds() { return {"W1", "W2", "W3", "W4"}; }
+std::vector<std::string> workloadIds() { return {"W1", "W2", "W3", "W4", "W4-MSAA4"}; }
 
 std::unique_ptr<Workload> makeOverdrawOpaque(int width, int height) {
   return std::make_unique<OverdrawWorkload>(false, width, height);
@@ -403,11 +409,17 @@ std::unique_ptr<Workload> makeTriangles1M(int width, int height, int stacks, int
   return std::make_unique<SphereWorkload>(width, height, stacks, slices);
 }
 
+std::unique_ptr<Workload> makeTriangles1MMsaa4(int width, int height, int stacks, int slices) {
+  return std::make_unique<SphereWorkload>(width, height, stacks, slices, 4);
+}
+
 std::unique_ptr<Workload> makeWorkload(std::string_view id, const WorkloadOptions& options) {
   if (id == "W1") return makeOverdrawOpaque(options.width, options.height);
   if (id == "W2") return makeOverdrawBlend(options.width, options.height);
   if (id == "W3") return makeTexturedPlanes(options.width, options.height);
   if (id == "W4") return makeTriangles1M(options.width, options.height, options.stacks, options.slices);
+  if (id == "W4-MSAA4")
+    return makeTriangles1MMsaa4(options.width, options.height, options.stacks, options.slices);
   return nullptr;
 }
 

@@ -56,6 +56,7 @@ class Workload {
   // The throughput unit glpeer reports for this workload ("Mfrag/s" or "Mtri/s"); work / 1e6 per second.
   const std::string& unit() const { return unit_; }
 
+  // The frame's image (resolved, for a multisampled workload).
   const ColorTarget& color() const { return color_; }
   const DepthStencilTarget& depth() const { return depth_; }
   const PipelineStats& stats() const { return renderer_.stats(); }
@@ -68,13 +69,16 @@ class Workload {
   int height() const { return color_.height(); }
 
  protected:
-  Workload(std::string id, std::string name, std::string unit, double workPerFrame, int width, int height);
+  // samples > 1: the draws go to multisampled targets, resolved into color() at the end of each frame.
+  Workload(std::string id, std::string name, std::string unit, double workPerFrame, int width, int height,
+           int samples = 1);
   // The draws of one frame, after the targets have been cleared.
   virtual void draw() = 0;
 
   Renderer renderer_;
   ColorTarget color_;
   DepthStencilTarget depth_;
+  std::unique_ptr<ColorTarget> multisampleColor_;  // set when samples > 1
   Framebuffer framebuffer_;
 
  private:
@@ -100,5 +104,9 @@ Texture makeW3Texture();
 // stacks >= 1 and slices >= 1 (else tessera::Error InvalidArgument); 2 * stacks * slices triangles.
 std::unique_ptr<Workload> makeTriangles1M(int width = kDefaultWidth, int height = kDefaultHeight,
                                           int stacks = kDefaultStacks, int slices = kDefaultSlices);
+// W4 drawn into 4x multisampled colour and depth targets and resolved (id "W4-MSAA4"; not in
+// WORKLOADS.md, so llvmpipe has no figure for it).
+std::unique_ptr<Workload> makeTriangles1MMsaa4(int width = kDefaultWidth, int height = kDefaultHeight,
+                                               int stacks = kDefaultStacks, int slices = kDefaultSlices);
 
 }  // namespace tessera::bench

@@ -37,7 +37,12 @@ FragmentBackend::FragmentBackend(const Framebuffer& fb, const PipelineState& sta
   depthStencilActive_ = ds && (state.depth.testEnable || stencilActive_);
   hierarchicalZ_ = fast && ds && state.depth.testEnable && !stencilActive_ && earlyTests_;
   colorTargets_ = std::min<int>(int(fb.colors.size()), shaders.table->colorOutputs);
-  spans_ = fast && !stencilActive_;
+  for (const ColorTarget* c : fb.colors) {
+    if (c) samples_ = c->samples();
+  }
+  if (ds) samples_ = ds->samples();
+  hierarchicalZ_ = hierarchicalZ_ && samples_ == 1;
+  spans_ = fast && !stencilActive_ && samples_ == 1;
   clearedColors_ = std::max(colorTargets_, 2);
   for (int t = 0; t < colorTargets_; ++t) {
     const ColorTarget* c = fb.colors[size_t(t)];
@@ -53,17 +58,17 @@ uint32_t FragmentBackend::depthWord(float z) const {
   return fb_.depthStencil->encodeDepth(std::clamp(z, minDepth_, maxDepth_));
 }
 
-bool FragmentBackend::testDepthStencil(int x, int y, float z, bool frontFacing) {
+bool FragmentBackend::testDepthStencil(int x, int y, float z, bool frontFacing, int sample) {
   if (!depthStencilActive_) return true;
   DepthStencilTarget& ds = *fb_.depthStencil;
   const StencilFaceState& face = frontFacing ? state_.stencil.front : state_.stencil.back;
-  uint8_t* stencil = stencilActive_ ? ds.stencilRow(y) + x : nullptr;
+  uint8_t* stencil = stencilActive_ ? ds.stencilRow(y, sample) + x : nullptr;
   if (stencil && !stencilTest(face, *stencil)) {
     *stencil = applyStencilOp(face.failOp, *stencil, face.reference, face.writeMask);
     ++stats_.stencilFailed;
     return false;
   }
-  uint32_t* depth = ds.depthRow(y) + x;
+  uint32_t* depth = ds.depthRow(y, sample) + x;
   const uint32_t incoming = ds.encodeDepth(z);
   if (state_.depth.testEnable) {
     // Float depths are non-negative here (clamped to [0, 1]), so comparing the
@@ -107,8 +112,7 @@ uint32_t FragmentBackend::testDepthQuad(int qx, int qy, FragmentLanes z, uint32_
   return pass;
 }
 
-void FragmentBackend::shadeQuad(int qx, int qy, uint32_t coverage, FragmentInput<FragmentLanes>& in,
-                                FragmentLanes z) {
+void FragmentBackend::setFragCoord(int qx, int qy, FragmentInput<FragmentLanes>& in) const {
   const bool openGL = state_.raster.convention == Convention::OpenGL;
   for (int i = 0; i < 4; ++i) {
     in.fragCoord.x.set(i, float(qx + kLaneX[i]) + 0.5f);
@@ -116,6 +120,22 @@ void FragmentBackend::shadeQuad(int qx, int qy, uint32_t coverage, FragmentInput
     in.fragCoord.y.set(i, openGL ? float(height_) - yImage : yImage);
   }
   in.convention = state_.raster.convention;
+}
+
+void FragmentBackend::shadeQuad(int qx, int qy, uint32_t coverage, FragmentInput<FragmentLanes>& in,
+                                FragmentLanes z) {
+  if (samples_ > 1) {
+    // A pixel-centre coverage decision (lines, points) covers every sample.
+    uint32_t masks[4];
+    float sampleZ[4][kMaxSamples];
+    for (int i = 0; i < 4; ++i) {
+      masks[i] = (coverage >> i) & 1u ? (1u << samples_) - 1u : 0u;
+      for (int s = 0; s < samples_; ++s) sampleZ[i][s] = z[i];
+    }
+    shadeQuadSamples(qx, qy, masks, in, sampleZ);
+    return;
+  }
+  setFragCoord(qx, qy, in);
   z = simd::clamp(z, FragmentLanes(minDepth_), FragmentLanes(maxDepth_));
 
   // The quad's four pixels all lie in the targets (not at a right or bottom

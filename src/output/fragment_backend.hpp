@@ -39,6 +39,16 @@ class FragmentBackend {
   // spans() must be true: no stencil, every colour target RGBA8 (the
   // configurations whose whole-vector loads and stores are written out).
   bool spans() const { return spans_; }
+
+  // Multisampled targets (samples() > 1): bits 0..samples-1 of sampleMasks[lane]
+  // are the lane's covered samples and sampleZ[lane][s] their window depths
+  // (before the depth-range clamp). The shader runs once per pixel on `in`
+  // (interpolated at the pixel centre); depth, stencil, blending and the
+  // colour writes run per covered sample. shadeQuad on such targets covers
+  // all samples of a covered pixel (lines and points).
+  int samples() const { return samples_; }
+  void shadeQuadSamples(int qx, int qy, const uint32_t sampleMasks[4], FragmentInput<FragmentLanes>& in,
+                        const float sampleZ[4][kMaxSamples]);
   template <int N> void shadeSpan(int qx, int qy, uint32_t coverage, FragmentInput<Float<N>>& in, Float<N> z);
 
   int width() const { return width_; }
@@ -57,7 +67,8 @@ class FragmentBackend {
   void trackDepthWrites(BlockDepthWrites* w) { tracked_ = w; }
 
  private:
-  bool testDepthStencil(int x, int y, float z, bool frontFacing);
+  bool testDepthStencil(int x, int y, float z, bool frontFacing, int sample = 0);
+  void setFragCoord(int qx, int qy, FragmentInput<FragmentLanes>& in) const;
   uint32_t testDepthQuad(int qx, int qy, FragmentLanes z, uint32_t live);
   void writeColorsRgba8(ColorTarget& target, const BlendTargetState& b, int qx, int qy, uint32_t mask,
                         const Vec4<FragmentLanes>& src, const Vec4<FragmentLanes>& src1);
@@ -69,6 +80,7 @@ class FragmentBackend {
   PipelineStats& stats_;
   float minDepth_, maxDepth_;
   int width_ = 0, height_ = 0;
+  int samples_ = 1;
   // The spans' shader outputs, kept so that each span clears only the colours
   // it can read (a FragmentOutput is 2 KiB at 16 lanes).
   FragmentOutput<Float<8>> out8_;

@@ -163,6 +163,7 @@ class DrawContext {
       setup_.floatDepth = setup_.depthBits == 32;
     }
     setup_.varyingCount = layout_.varyingCount;
+    setup_.samples = backend_.samples();
     interp_.varyingCount = layout_.varyingCount;
     interp_.modes = shaders.table->interpolation.data();
     if (fast && isTriangleTopology(state.topology)) {
@@ -491,9 +492,14 @@ class DrawContext {
         const BinnedTriangle& b = *batch_[i];
         info.flat = b.flat.data();
         info.primitiveId = b.primitiveId;
-        raster::rasterizeTriangleBlocks(b.setup, info, clip, backends[size_t(worker)],
-                                        fb_.depthStencil ? &bounds : nullptr, laneWidth_,
-                                        scratch_.raster[size_t(worker)], stats);
+        if (backends[size_t(worker)].samples() > 1) {
+          // Multisampling runs the reference rasterizer's per-sample coverage, tile by tile.
+          raster::rasterizeTriangle(b.setup, info, clip, backends[size_t(worker)]);
+        } else {
+          raster::rasterizeTriangleBlocks(b.setup, info, clip, backends[size_t(worker)],
+                                          fb_.depthStencil ? &bounds : nullptr, laneWidth_,
+                                          scratch_.raster[size_t(worker)], stats);
+        }
       }
     };
     if (pool_) {

@@ -7,7 +7,18 @@
 
 namespace tessera {
 
+bool isValidSampleCount(int samples) {
+  return samples == 1 || samples == 2 || samples == 4 || samples == 8 || samples == 16;
+}
+
 namespace {
+void checkSamples(const char* what, int samples) {
+  if (!isValidSampleCount(samples)) {
+    throw Error(ErrorCode::InvalidArgument, std::string(what) + ": " + std::to_string(samples) +
+                                                " samples per pixel (expected 1, 2, 4, 8 or 16)");
+  }
+}
+
 void checkTargetSize(const char* what, int width, int height) {
   if (width < 1 || height < 1) {
     throw Error(ErrorCode::InvalidArgument, std::string(what) + ": size " + std::to_string(width) + "x" +
@@ -30,18 +41,19 @@ uint8_t toUNorm8(float c) {
 }
 }  // namespace
 
-ColorTarget::ColorTarget(int width, int height, ColorFormat format)
-    : width_(width), height_(height), format_(format) {
+ColorTarget::ColorTarget(int width, int height, ColorFormat format, int samples)
+    : width_(width), height_(height), samples_(samples), format_(format) {
   checkTargetSize("ColorTarget", width, height);
+  checkSamples("ColorTarget", samples);
   if (colorFormatSize(format) == 0) {
     throw Error(ErrorCode::InvalidArgument,
                 "ColorTarget: invalid format value " + std::to_string(int(format)));
   }
-  data_.resize(size_t(width) * size_t(height) * colorFormatSize(format));
+  data_.resize(size_t(width) * size_t(height) * colorFormatSize(format) * size_t(samples));
 }
 
-Vec4f ColorTarget::read(int x, int y) const {
-  const std::byte* p = pixel(x, y);
+Vec4f ColorTarget::readSample(int x, int y, int sample) const {
+  const std::byte* p = samplePixel(x, y, sample);
   switch (format_) {
     case ColorFormat::RGBA8_UNorm: {
       const auto* b = reinterpret_cast<const uint8_t*>(p);
@@ -61,8 +73,8 @@ Vec4f ColorTarget::read(int x, int y) const {
   return {};
 }
 
-void ColorTarget::write(int x, int y, Vec4f c) {
-  std::byte* p = pixel(x, y);
+void ColorTarget::writeSample(int x, int y, int sample, Vec4f c) {
+  std::byte* p = samplePixel(x, y, sample);
   switch (format_) {
     case ColorFormat::RGBA8_UNorm: {
       const uint8_t b[4] = {toUNorm8(c.x), toUNorm8(c.y), toUNorm8(c.z), toUNorm8(c.w)};
@@ -90,15 +102,51 @@ void ColorTarget::clear(Vec4f c) {
   }
 }
 
+Vec4f ColorTarget::resolved(int x, int y) const {
+  if (samples_ == 1) return read(x, y);
+  // Summed in sample order and divided once: the same bits on every path.
+  Vec4f sum{0.0f, 0.0f, 0.0f, 0.0f};
+  if (format_ == ColorFormat::RGBA8_UNorm) {
+    // readSample's conversion (byte / 255.0f) without its per-call dispatch.
+    float c[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    for (int s = 0; s < samples_; ++s) {
+      const auto* b = reinterpret_cast<const uint8_t*>(samplePixel(x, y, s));
+      for (int k = 0; k < 4; ++k) c[k] += float(b[k]) / 255.0f;
+    }
+    const float n = float(samples_);
+    return {c[0] / n, c[1] / n, c[2] / n, c[3] / n};
+  }
+  for (int s = 0; s < samples_; ++s) {
+    const Vec4f c = readSample(x, y, s);
+    sum = {sum.x + c.x, sum.y + c.y, sum.z + c.z, sum.w + c.w};
+  }
+  const float n = float(samples_);
+  return {sum.x / n, sum.y / n, sum.z / n, sum.w / n};
+}
+
+void ColorTarget::resolveTo(ColorTarget& target) const {
+  if (target.width_ != width_ || target.height_ != height_ || target.format_ != format_ ||
+      target.samples_ != 1) {
+    throw Error(ErrorCode::Mismatch,
+                "ColorTarget::resolveTo: the target is " + std::to_string(target.width_) + "x" +
+                    std::to_string(target.height_) + " with " + std::to_string(target.samples_) +
+                    " samples, expected " + std::to_string(width_) + "x" + std::to_string(height_) +
+                    " in the same format with 1 sample");
+  }
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) target.write(x, y, resolved(x, y));
+  }
+}
+
 std::vector<uint8_t> ColorTarget::toRGBA8() const {
   std::vector<uint8_t> out(size_t(width_) * size_t(height_) * 4);
-  if (format_ == ColorFormat::RGBA8_UNorm) {
+  if (format_ == ColorFormat::RGBA8_UNorm && samples_ == 1) {
     std::memcpy(out.data(), data_.data(), out.size());
     return out;
   }
   for (int y = 0; y < height_; ++y) {
     for (int x = 0; x < width_; ++x) {
-      const Vec4f c = read(x, y);
+      const Vec4f c = resolved(x, y);
       uint8_t* o = out.data() + (size_t(y) * size_t(width_) + size_t(x)) * 4;
       o[0] = toUNorm8(c.x);
       o[1] = toUNorm8(c.y);
@@ -109,15 +157,16 @@ std::vector<uint8_t> ColorTarget::toRGBA8() const {
   return out;
 }
 
-DepthStencilTarget::DepthStencilTarget(int width, int height, DepthFormat format)
-    : width_(width), height_(height), format_(format) {
+DepthStencilTarget::DepthStencilTarget(int width, int height, DepthFormat format, int samples)
+    : width_(width), height_(height), samples_(samples), format_(format) {
   checkTargetSize("DepthStencilTarget", width, height);
+  checkSamples("DepthStencilTarget", samples);
   if (depthBits(format) == 0) {
     throw Error(ErrorCode::InvalidArgument,
                 "DepthStencilTarget: invalid format value " + std::to_string(int(format)));
   }
-  depth_.resize(size_t(width) * size_t(height));
-  if (hasStencil(format)) stencil_.resize(size_t(width) * size_t(height));
+  depth_.resize(size_t(width) * size_t(height) * size_t(samples));
+  if (hasStencil(format)) stencil_.resize(size_t(width) * size_t(height) * size_t(samples));
 }
 
 float DepthStencilTarget::decodeDepth(uint32_t stored) const {
@@ -130,11 +179,13 @@ float DepthStencilTarget::decodeDepth(uint32_t stored) const {
   return 0.0f;
 }
 
-float DepthStencilTarget::depth(int x, int y) const {
-  return decodeDepth(depth_[size_t(y) * size_t(width_) + size_t(x)]);
+float DepthStencilTarget::depth(int x, int y, int sample) const {
+  return decodeDepth(depth_[(size_t(sample) * size_t(height_) + size_t(y)) * size_t(width_) + size_t(x)]);
 }
-uint8_t DepthStencilTarget::stencil(int x, int y) const {
-  return stencil_.empty() ? 0 : stencil_[size_t(y) * size_t(width_) + size_t(x)];
+uint8_t DepthStencilTarget::stencil(int x, int y, int sample) const {
+  return stencil_.empty()
+             ? 0
+             : stencil_[(size_t(sample) * size_t(height_) + size_t(y)) * size_t(width_) + size_t(x)];
 }
 
 void DepthStencilTarget::clear(float depth, uint8_t stencil) {

@@ -117,11 +117,27 @@ void validateFramebuffer(const Framebuffer& fb, int& width, int& height) {
                                     sizeText(width, height));
     }
   };
+  int samples = 0;
+  std::string firstSampled;
+  auto checkSamples = [&](const std::string& name, int s) {
+    if (samples == 0) {
+      samples = s;
+      firstSampled = name;
+    } else if (s != samples) {
+      fail(ErrorCode::Mismatch, "Framebuffer: " + name + " has " + std::to_string(s) + " samples but " +
+                                    firstSampled + " has " + std::to_string(samples));
+    }
+  };
   for (size_t i = 0; i < fb.colors.size(); ++i) {
-    if (fb.colors[i])
+    if (fb.colors[i]) {
       check("colour target " + std::to_string(i), fb.colors[i]->width(), fb.colors[i]->height());
+      checkSamples("colour target " + std::to_string(i), fb.colors[i]->samples());
+    }
   }
-  if (fb.depthStencil) check("the depth/stencil target", fb.depthStencil->width(), fb.depthStencil->height());
+  if (fb.depthStencil) {
+    check("the depth/stencil target", fb.depthStencil->width(), fb.depthStencil->height());
+    checkSamples("the depth/stencil target", fb.depthStencil->samples());
+  }
   if (width == 0) fail(ErrorCode::InvalidArgument, "Framebuffer: no colour or depth/stencil target is bound");
 }
 

@@ -13,6 +13,14 @@
 
 namespace tessera::setup {
 
+// The window depth where the edges opposite vertices 1 and 2 have the values
+// l1, l2: the same operations interpolateTriangle applies per lane (used for
+// the depths of multisample positions).
+inline float depthAt(const TriangleSetup& t, float l1, float l2) {
+  const float b1 = l1 * t.invArea, b2 = l2 * t.invArea;
+  return t.z[0] + b1 * (t.z[1] - t.z[0]) + b2 * (t.z[2] - t.z[0]) + t.depthBias;
+}
+
 template <class F>
 void interpolateTriangle(const TriangleSetup& t, const F l[3], int varyingCount, const Interpolation* modes,
                          const float* flat, FragmentInput<F>& in, F& z) {
@@ -32,7 +40,7 @@ void interpolateTriangle(const TriangleSetup& t, const F l[3], int varyingCount,
   // Relative to vertex 0, so that a triangle of constant depth gets exactly
   // that depth (the three weights do not sum to exactly 1 in float).
   const F z0(t.z[0]);
-  z = z0 + b1 * (F(t.z[1]) - z0) + b2 * (F(t.z[2]) - z0) + F(t.depthBias);
+  z = z0 + b1 * (F(t.z[1]) - z0) + b2 * (F(t.z[2]) - z0) + F(t.depthBias);  // = depthAt per lane
   in.fragCoord.z = z;
   in.fragCoord.w = sum * invArea;
 }

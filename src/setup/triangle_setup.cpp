@@ -89,10 +89,18 @@ SetupResult setupTriangle(const TriangleSetupContext& ctx, const float* const v[
   const int64_t half = kSubpixelOne / 2;
   const int64_t minX = std::min({t.x[0], t.x[1], t.x[2]}), maxX = std::max({t.x[0], t.x[1], t.x[2]});
   const int64_t minY = std::min({t.y[0], t.y[1], t.y[2]}), maxY = std::max({t.y[0], t.y[1], t.y[2]});
-  t.bounds.x0 = int(std::max<int64_t>(ceilPixels(minX - half), ctx.scissor.x0));
-  t.bounds.y0 = int(std::max<int64_t>(ceilPixels(minY - half), ctx.scissor.y0));
-  t.bounds.x1 = int(std::min<int64_t>(floorPixels(maxX - half) + 1, ctx.scissor.x1));
-  t.bounds.y1 = int(std::min<int64_t>(floorPixels(maxY - half) + 1, ctx.scissor.y1));
+  if (ctx.samples > 1) {
+    // Samples lie anywhere in [x, x + 1): every pixel the bounding box touches.
+    t.bounds.x0 = int(std::max<int64_t>(floorPixels(minX), ctx.scissor.x0));
+    t.bounds.y0 = int(std::max<int64_t>(floorPixels(minY), ctx.scissor.y0));
+    t.bounds.x1 = int(std::min<int64_t>(floorPixels(maxX) + 1, ctx.scissor.x1));
+    t.bounds.y1 = int(std::min<int64_t>(floorPixels(maxY) + 1, ctx.scissor.y1));
+  } else {
+    t.bounds.x0 = int(std::max<int64_t>(ceilPixels(minX - half), ctx.scissor.x0));
+    t.bounds.y0 = int(std::max<int64_t>(ceilPixels(minY - half), ctx.scissor.y0));
+    t.bounds.x1 = int(std::min<int64_t>(floorPixels(maxX - half) + 1, ctx.scissor.x1));
+    t.bounds.y1 = int(std::min<int64_t>(floorPixels(maxY - half) + 1, ctx.scissor.y1));
+  }
   if (t.bounds.x0 >= t.bounds.x1 || t.bounds.y0 >= t.bounds.y1) return SetupResult::CulledArea;
 
   t.depthBias = polygonOffset(ctx, t);

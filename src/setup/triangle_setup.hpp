@@ -41,7 +41,7 @@ struct TriangleSetup {
   float invArea;    // 1 / float(area2)
   float depthBias;  // polygon offset, added to the interpolated depth
   bool frontFacing;
-  PixelRect bounds;  // pixels whose centres may be inside, clipped to the scissor
+  PixelRect bounds;  // pixels whose centres (or samples) may be inside, clipped to the scissor
 
   // E_i at the fixed-point point (px, py).
   int64_t edge(int i, int64_t px, int64_t py) const {
@@ -66,6 +66,7 @@ struct TriangleSetupContext {
   int depthBits = 32;  // of the depth target (r of the polygon offset)
   bool floatDepth = true;
   int varyingCount = 0;
+  int samples = 1;  // > 1: bounds take in every pixel whose area the triangle may touch
 };
 
 enum class SetupResult { Ok, CulledFace, CulledArea };

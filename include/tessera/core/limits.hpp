@@ -9,6 +9,7 @@ constexpr int kMaxVertexAttributes = 16;  // vec4 attributes a vertex shader rea
 constexpr int kMaxVertexBindings = 16;    // vertex buffers bound at once
 constexpr int kMaxVaryings = 32;          // float varyings from vertex to fragment stage
 constexpr int kMaxClipDistances = 8;      // user clip planes (gl_ClipDistance)
+constexpr int kMaxSamples = 16;           // samples per pixel of a multisampled target
 constexpr int kMaxColorTargets = 8;       // colour attachments of a framebuffer
 constexpr int kMaxTargetSize = 16384;     // largest width or height of a target, in pixels
 

@@ -68,17 +68,25 @@ struct VertexInputs {
   uint64_t indexOffset = 0;  // bytes into indexBuffer where index 0 is
 };
 
-// A colour render target.
+// Whether `samples` is a supported sample count: 1, 2, 4, 8 or 16.
+bool isValidSampleCount(int samples);
+
+// A colour render target. A multisampled target (samples > 1) keeps one
+// image per sample ("sample planes", plane 0 first); pixel / read / write
+// address sample 0, the *Sample accessors any sample.
 class ColorTarget {
  public:
-  // Throws Error(InvalidArgument / LimitExceeded) unless 1 <= width, height <= kMaxTargetSize.
-  ColorTarget(int width, int height, ColorFormat format = ColorFormat::RGBA8_UNorm);
+  // Throws Error(InvalidArgument / LimitExceeded) unless 1 <= width, height <= kMaxTargetSize and the
+  // sample count is 1, 2, 4, 8 or 16.
+  ColorTarget(int width, int height, ColorFormat format = ColorFormat::RGBA8_UNorm, int samples = 1);
 
   int width() const { return width_; }
   int height() const { return height_; }
+  int samples() const { return samples_; }
   ColorFormat format() const { return format_; }
   uint32_t bytesPerPixel() const { return colorFormatSize(format_); }
   size_t rowPitch() const { return size_t(width_) * bytesPerPixel(); }
+  size_t planeBytes() const { return rowPitch() * size_t(height_); }
 
   std::byte* pixel(int x, int y) {
     return data_.data() + size_t(y) * rowPitch() + size_t(x) * bytesPerPixel();
@@ -86,19 +94,30 @@ class ColorTarget {
   const std::byte* pixel(int x, int y) const {
     return data_.data() + size_t(y) * rowPitch() + size_t(x) * bytesPerPixel();
   }
+  std::byte* samplePixel(int x, int y, int sample) { return pixel(x, y) + size_t(sample) * planeBytes(); }
+  const std::byte* samplePixel(int x, int y, int sample) const {
+    return pixel(x, y) + size_t(sample) * planeBytes();
+  }
   std::span<const std::byte> bytes() const { return data_; }
 
   // The pixel at (x, y) of image space as floats (what blending reads).
-  Vec4f read(int x, int y) const;
+  Vec4f read(int x, int y) const { return readSample(x, y, 0); }
+  Vec4f readSample(int x, int y, int sample) const;
   // Stores `c` at (x, y), converting to the format (clamp and round for UNorm).
-  void write(int x, int y, Vec4f c);
-  void clear(Vec4f c);
+  void write(int x, int y, Vec4f c) { writeSample(x, y, 0, c); }
+  void writeSample(int x, int y, int sample, Vec4f c);
+  void clear(Vec4f c);  // every sample
+  // The pixel's resolved colour: the mean of its samples' values as floats
+  // (sample 0 itself for a single-sample target).
+  Vec4f resolved(int x, int y) const;
+  // Writes the resolved image into `target`: same size and format, one sample.
+  void resolveTo(ColorTarget& target) const;
 
-  // The whole image as 8-bit RGBA, top row first (float formats clamped and rounded).
+  // The whole (resolved) image as 8-bit RGBA, top row first (float formats clamped and rounded).
   std::vector<uint8_t> toRGBA8() const;
 
  private:
-  int width_, height_;
+  int width_, height_, samples_;
   ColorFormat format_;
   std::vector<std::byte> data_;
 };
@@ -108,18 +127,24 @@ class ColorTarget {
 // 8-bit plane.
 class DepthStencilTarget {
  public:
-  DepthStencilTarget(int width, int height, DepthFormat format = DepthFormat::D32_Float);
+  // `samples`: 1, 2, 4, 8 or 16; a multisampled target keeps one plane per sample.
+  DepthStencilTarget(int width, int height, DepthFormat format = DepthFormat::D32_Float, int samples = 1);
 
   int width() const { return width_; }
   int height() const { return height_; }
+  int samples() const { return samples_; }
   DepthFormat format() const { return format_; }
 
   // Depth at (x, y) as a float in [0, 1].
-  float depth(int x, int y) const;
-  uint8_t stencil(int x, int y) const;
-  uint32_t* depthRow(int y) { return depth_.data() + size_t(y) * size_t(width_); }
-  uint8_t* stencilRow(int y) {
-    return stencil_.empty() ? nullptr : stencil_.data() + size_t(y) * size_t(width_);
+  float depth(int x, int y, int sample = 0) const;
+  uint8_t stencil(int x, int y, int sample = 0) const;
+  uint32_t* depthRow(int y, int sample = 0) {
+    return depth_.data() + (size_t(sample) * size_t(height_) + size_t(y)) * size_t(width_);
+  }
+  uint8_t* stencilRow(int y, int sample = 0) {
+    return stencil_.empty()
+               ? nullptr
+               : stencil_.data() + (size_t(sample) * size_t(height_) + size_t(y)) * size_t(width_);
   }
 
   void clear(float depth, uint8_t stencil = 0);
@@ -145,7 +170,7 @@ class DepthStencilTarget {
   float decodeDepth(uint32_t stored) const;
 
  private:
-  int width_, height_;
+  int width_, height_, samples_;
   DepthFormat format_;
   std::vector<uint32_t> depth_;
   std::vector<uint8_t> stencil_;
