@@ -114,7 +114,7 @@ struct DrawScratch {
 namespace {
 
 enum : uint8_t { kUnused = 0, kNeeded = 1, kShaded = 2 };
-constexpr size_t kSetupWindow = 16384;   // triangles the parallel front end sets up at once
+constexpr size_t kSetupWindow = 4096;    // triangles the parallel front end sets up at once
 constexpr uint32_t kSetupParts = 16;     // in this many parts (any thread count gives the same result)
 constexpr uint32_t kVertexChunk = 2048;  // vertices per parallel vertex-shading task
 
