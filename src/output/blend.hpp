@@ -15,7 +15,9 @@ namespace tessera::output {
 template <class F> struct BlendSources { Vec4<F> src, src1, dst, constant; };
 
 // The factor for the colour channels (alpha = false) or the alpha channel.
-template <class F> Vec4<F> blendFactor(BlendFactor f, const BlendSources<F>& s, bool alpha) {
+// Always inlined: at 8 or 16 lanes a call passes several vectors through memory per span.
+template <class F>
+[[gnu::always_inline]] inline Vec4<F> blendFactor(BlendFactor f, const BlendSources<F>& s, bool alpha) {
   const F one(1.0f);
   auto all = [](F v) { return Vec4<F>(v, v, v, v); };
   switch (f) {
@@ -44,7 +46,7 @@ template <class F> Vec4<F> blendFactor(BlendFactor f, const BlendSources<F>& s, 
   return all(F(0.0f));
 }
 
-template <class F> F blendOp(BlendOp op, F s, F sf, F d, F df) {
+template <class F> [[gnu::always_inline]] inline F blendOp(BlendOp op, F s, F sf, F d, F df) {
   switch (op) {
     case BlendOp::Add: return s * sf + d * df;
     case BlendOp::Subtract: return s * sf - d * df;
@@ -55,7 +57,8 @@ template <class F> F blendOp(BlendOp op, F s, F sf, F d, F df) {
   return s;
 }
 
-template <class F> Vec4<F> blend(const BlendTargetState& b, const BlendSources<F>& s) {
+template <class F>
+[[gnu::always_inline]] inline Vec4<F> blend(const BlendTargetState& b, const BlendSources<F>& s) {
   const Vec4<F> sc = blendFactor(b.srcColor, s, false), dc = blendFactor(b.dstColor, s, false);
   const Vec4<F> sa = blendFactor(b.srcAlpha, s, true), da = blendFactor(b.dstAlpha, s, true);
   return {blendOp(b.colorOp, s.src.x, sc.x, s.dst.x, dc.x), blendOp(b.colorOp, s.src.y, sc.y, s.dst.y, dc.y),

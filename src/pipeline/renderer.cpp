@@ -185,7 +185,10 @@ class DrawContext {
         forEachSegment([this](uint32_t begin, uint32_t count) { markSegment(begin, count); });
         shadeMarked();
       }
-      parallelSetup_ = vertexPool_ && binned_ && direct_;
+      // Also with one thread, so that batches (and with them the per-batch
+      // tile and hierarchical-Z counters) break at the same triangles at
+      // every thread count.
+      parallelSetup_ = binned_ && direct_;
       forEachSegment([this](uint32_t begin, uint32_t count) { runSegment(begin, count); });
       // The next instance overwrites the shaded vertices these read.
       if (parallelSetup_) setUpPending();
@@ -427,7 +430,7 @@ class DrawContext {
     std::vector<PipelineStats> partStats(parts);
     const size_t per = (pending.size() + parts - 1) / parts;
     const size_t stride = size_t(layout_.floatCount);
-    vertexPool_->parallelFor(parts, [&](uint32_t part, int) {
+    auto setUpPart = [&](uint32_t part, int) {
       SetupPart& out = scratch_.parts[part];
       out.clear();
       TriangleSink sink{*this, partStats[part], &out};
@@ -440,7 +443,12 @@ class DrawContext {
         const float* flat = scratch_.shaded.data() + size_t(p.provoking) * stride + layout_.varyingOffset();
         drawTriangle(v, slot, p.primitiveId, flat, sink);
       }
-    });
+    };
+    if (vertexPool_) {
+      vertexPool_->parallelFor(parts, setUpPart);
+    } else {
+      for (uint32_t part = 0; part < parts; ++part) setUpPart(part, 0);
+    }
     pending.clear();
     for (uint32_t part = 0; part < parts; ++part) {
       stats_ += partStats[part];

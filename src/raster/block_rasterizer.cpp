@@ -21,6 +21,7 @@ namespace tessera::raster {
 namespace {
 
 using output::kBlockSize;
+using Int64x8 = simd::detail::VectorOf<int64_t, 8>;
 
 // The triangle's window depth range as depth words, widened by more than the
 // rounding error of interpolateTriangle, so that every fragment's word lies
@@ -101,6 +102,11 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
     stepY[i] = (t.x[b] - t.x[a]) * kSubpixelOne;
     minInside[i] = t.topLeft[i] ? 0 : 1;  // covered: E_i >= minInside[i] (the top-left rule)
   }
+  // Edge values of pixels 0..7 of a block row relative to its first pixel.
+  Int64x8 rowSteps[3];
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < kBlockSize; ++k) rowSteps[i][k] = k * stepX[i];
+  }
   auto edgeAt = [&](int i, int px, int py) {
     return t.edge(i, int64_t(px) * kSubpixelOne + kHalf, int64_t(py) * kSubpixelOne + kHalf);
   };
@@ -158,15 +164,16 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
         const uint64_t row = ((1ull << (x1 - x0)) - 1) << (x0 - bx);
         for (int y = y0; y < y1; ++y) mask |= row << ((y - by) * kBlockSize);
       } else {
-        int64_t rowStart[3];
-        for (int i = 0; i < 3; ++i) rowStart[i] = edgeAt(i, x0, y0);
+        // A block row's 8 pixels at once: the same exact int64 values, compared lane-wise.
+        const uint64_t rowMask = ((1ull << (x1 - x0)) - 1) << (x0 - bx);
+        Int64x8 rowStart[3];
+        for (int i = 0; i < 3; ++i) rowStart[i] = rowSteps[i] + edgeAt(i, bx, y0);
         for (int y = y0; y < y1; ++y) {
-          int64_t e[3] = {rowStart[0], rowStart[1], rowStart[2]};
-          for (int x = x0; x < x1; ++x) {
-            if (e[0] >= minInside[0] && e[1] >= minInside[1] && e[2] >= minInside[2])
-              mask |= 1ull << ((y - by) * kBlockSize + (x - bx));
-            for (int i = 0; i < 3; ++i) e[i] += stepX[i];
-          }
+          const Int64x8 inside =
+              (rowStart[0] >= minInside[0]) & (rowStart[1] >= minInside[1]) & (rowStart[2] >= minInside[2]);
+          uint64_t bits = 0;
+          for (int k = 0; k < kBlockSize; ++k) bits |= uint64_t(inside[k] & 1) << k;
+          mask |= (bits & rowMask) << ((y - by) * kBlockSize);
           for (int i = 0; i < 3; ++i) rowStart[i] += stepY[i];
         }
       }

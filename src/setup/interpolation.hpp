@@ -27,7 +27,11 @@ void interpolateTriangle(const TriangleSetup& t, const F l[3], int varyingCount,
   const F invArea(t.invArea);
   const F p0 = l[0] * F(t.invW[0]), p1 = l[1] * F(t.invW[1]), p2 = l[2] * F(t.invW[2]);
   const F sum = p0 + p1 + p2;
-  const F invSum = F(1.0f) / sum;
+  // The division only where a perspective-correct varying needs it (it is
+  // the costliest operation here); its value is the same either way.
+  bool smooth = false;
+  for (int k = 0; k < varyingCount; ++k) smooth = smooth || modes[k] == Interpolation::Smooth;
+  const F invSum = smooth ? F(1.0f) / sum : F(0.0f);
   const F b0 = l[0] * invArea, b1 = l[1] * invArea, b2 = l[2] * invArea;
   for (int k = 0; k < varyingCount; ++k) {
     const F a0(t.varyings[0][k]), a1(t.varyings[1][k]), a2(t.varyings[2][k]);
