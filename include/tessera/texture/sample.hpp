@@ -192,15 +192,36 @@ void gatherRgba8Words(const Texture& tex, const Sampler& smp, const Taps<F>& t, 
   using Ints = simd::detail::VectorOf<int32_t, N>;
   alignas(64) uint32_t words[4][N];
   const uint8_t* data = tex.data();
-  for (int i = 0; i < N; ++i) {
-    const TextureLevel& l = tex.levelUnchecked(get(t.level, i));
-    const uint8_t* base = data + l.offset + l.layerBytes * size_t(get(t.layer, i));
-    int xs[2], ys[2];
-    for (int k = 0; k < t.nx; ++k) xs[k] = wrap(get(t.x0, i) + k, l.width, smp.addressU);
-    for (int k = 0; k < t.ny; ++k) ys[k] = wrap(get(t.y0, i) + k, l.height, smp.addressV);
+  // The common case, all lanes in one level and layer of a power-of-two texture with repeat
+  // addressing: the texel addresses are computed for all lanes at once.
+  const int level0 = get(t.level, 0), layer0 = get(t.layer, 0);
+  const TextureLevel& l0 = tex.levelUnchecked(level0);
+  const bool uniform = simd::all(t.level == IntT<F>(level0)) && simd::all(t.layer == IntT<F>(layer0)) &&
+                       smp.addressU == AddressMode::Repeat && smp.addressV == AddressMode::Repeat &&
+                       (l0.width & (l0.width - 1)) == 0 && (l0.height & (l0.height - 1)) == 0 &&
+                       l0.rowBytes / 4 * size_t(l0.height) < (size_t(1) << 31);
+  if (uniform) {
+    const uint8_t* base = data + l0.offset + l0.layerBytes * size_t(layer0);
+    const IntT<F> wm(l0.width - 1), hm(l0.height - 1), pitch(int32_t(l0.rowBytes / 4));
     for (int ky = 0; ky < t.ny; ++ky) {
-      const uint8_t* row = base + size_t(ys[ky]) * l.rowBytes;
-      for (int kx = 0; kx < t.nx; ++kx) std::memcpy(&words[ky * t.nx + kx][i], row + size_t(xs[kx]) * 4, 4);
+      const IntT<F> row = ((t.y0 + IntT<F>(ky)) & hm) * pitch;
+      for (int kx = 0; kx < t.nx; ++kx) {
+        const IntT<F> index = row + ((t.x0 + IntT<F>(kx)) & wm);
+        uint32_t* w = words[ky * t.nx + kx];
+        for (int i = 0; i < N; ++i) std::memcpy(&w[i], base + size_t(uint32_t(index[i])) * 4, 4);
+      }
+    }
+  } else {
+    for (int i = 0; i < N; ++i) {
+      const TextureLevel& l = tex.levelUnchecked(get(t.level, i));
+      const uint8_t* base = data + l.offset + l.layerBytes * size_t(get(t.layer, i));
+      int xs[2], ys[2];
+      for (int k = 0; k < t.nx; ++k) xs[k] = wrap(get(t.x0, i) + k, l.width, smp.addressU);
+      for (int k = 0; k < t.ny; ++k) ys[k] = wrap(get(t.y0, i) + k, l.height, smp.addressV);
+      for (int ky = 0; ky < t.ny; ++ky) {
+        const uint8_t* row = base + size_t(ys[ky]) * l.rowBytes;
+        for (int kx = 0; kx < t.nx; ++kx) std::memcpy(&words[ky * t.nx + kx][i], row + size_t(xs[kx]) * 4, 4);
+      }
     }
   }
   for (int tap = 0; tap < t.nx * t.ny; ++tap) {
@@ -234,7 +255,7 @@ template <class F> void putTexel(Vec4<F>& out, int lane, const Vec4f& v) {
 
 template <TextureFormat Fmt, class F>
 void gatherAs(const Texture& tex, const Sampler& smp, const Taps<F>& t, Vec4<F>* out) {
-  constexpr bool wide = kLanes<F> > 1;
+  constexpr bool wide = kLanes < F >> 1;
   if constexpr (Fmt == TextureFormat::RGBA8_UNorm && wide) {
     if (t.nz == 1 && !t.cubeSeamless && smp.addressU != AddressMode::ClampToBorder &&
         smp.addressV != AddressMode::ClampToBorder) {
