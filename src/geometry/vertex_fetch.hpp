@@ -24,6 +24,31 @@ class VertexFetcher {
   void fetch(uint32_t vertexIndex, uint32_t instanceIndex, uint32_t firstInstance,
              VertexInput<VertexLanes>& out) const;
 
+  // fetch for N vertices at once, lane i = vertices[i]; lanes from `count` on
+  // repeat the last vertex (their results are not used).
+  template <int N>
+  void fetchLanes(const uint32_t* vertices, int count, uint32_t instanceIndex, uint32_t firstInstance,
+                  VertexInput<Float<N>>& out) const {
+    for (auto& a : out.attributes) a = Vec4<Float<N>>(0.0f, 0.0f, 0.0f, 1.0f);
+    for (int k = 0; k < attributeCount_; ++k) {
+      const Attribute& a = attributes_[k];
+      Vec4<Float<N>>& dst = out.attributes[a.location];
+      for (int i = 0; i < N; ++i) {
+        const uint32_t vertex = vertices[i < count ? i : count - 1];
+        const uint64_t element = a.rate == VertexRate::PerVertex
+                                     ? vertex
+                                     : uint64_t(firstInstance) + (instanceIndex - firstInstance) / a.divisor;
+        const Vec4f v = decodeAttribute(a.format, a.base + element * a.stride + a.offset);
+        dst.x.set(i, v.x);
+        dst.y.set(i, v.y);
+        dst.z.set(i, v.z);
+        dst.w.set(i, v.w);
+      }
+    }
+    for (int i = 0; i < N; ++i) out.vertexIndex.v[i] = int32_t(vertices[i < count ? i : count - 1]);
+    out.instanceIndex = Int<N>(int32_t(instanceIndex));
+  }
+
  private:
   struct Attribute {
     VertexFormat format;

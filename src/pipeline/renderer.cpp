@@ -250,8 +250,10 @@ class DrawContext {
                                  });
   }
 
-  // Shades every slot marked kNeeded, in chunks spread over the threads. Each
-  // vertex's result depends on its inputs only, so the order does not matter.
+  // Shades every slot marked kNeeded, in chunks spread over the threads, 8
+  // vertices at a time. Each vertex's result depends on its inputs only (and a
+  // lane computes the same bits at every width), so neither the order nor the
+  // grouping matters.
   void shadeMarked() {
     const uint32_t slots = uint32_t(scratch_.state.size());
     const uint32_t chunks = (slots + kVertexChunk - 1) / kVertexChunk;
@@ -259,14 +261,47 @@ class DrawContext {
     const uint32_t base = args_.indexed ? extent_.minVertex : args_.first;
     vertexPool_->parallelFor(chunks, [&](uint32_t chunk, int) {
       const uint32_t end = std::min(slots, (chunk + 1) * kVertexChunk);
+      uint32_t group[8];
+      int n = 0;
       for (uint32_t slot = chunk * kVertexChunk; slot < end; ++slot) {
         if (scratch_.state[slot] != kNeeded) continue;
-        shadeVertex(base + slot, slot);
+        group[n++] = slot;
         scratch_.state[slot] = kShaded;
-        ++shadedPerChunk[chunk];
+        if (n == 8) {
+          shadeVertices(base, group, n);
+          n = 0;
+        }
       }
+      if (n) shadeVertices(base, group, n);
+      uint64_t count = 0;
+      for (uint32_t slot = chunk * kVertexChunk; slot < end; ++slot) count += scratch_.state[slot] == kShaded;
+      shadedPerChunk[chunk] = count;
     });
     for (const uint64_t n : shadedPerChunk) stats_.verticesShaded += n;
+  }
+
+  // The vertex shader on up to 8 slots at once (vertex number = base + slot).
+  void shadeVertices(uint32_t base, const uint32_t* slots, int count) const {
+    uint32_t vertices[8];
+    for (int i = 0; i < count; ++i) vertices[i] = base + slots[i];
+    VertexInput<Float<8>> in;
+    fetcher_.fetchLanes<8>(vertices, count, instance_, args_.firstInstance, in);
+    VertexOutput<Float<8>> o;
+    shaders_.table->vertex8(shaders_.vertexShader, in, o);
+    for (int i = 0; i < count; ++i) {
+      float* out = scratch_.shaded.data() + size_t(slots[i]) * size_t(layout_.floatCount);
+      out[0] = o.position.x[i];
+      out[1] = o.position.y[i];
+      out[2] = o.position.z[i];
+      out[3] = o.position.w[i];
+      for (int k = 0; k < layout_.varyingCount; ++k)
+        out[layout_.varyingOffset() + k] = o.varyings[size_t(k)][i];
+      for (int k = 0; k < layout_.clipDistanceCount; ++k)
+        out[layout_.clipDistanceOffset() + k] = o.clipDistances[size_t(k)][i];
+      out[layout_.pointSizeOffset()] = o.pointSize[i];
+      scratch_.codes[size_t(slots[i]) * 2] = planes_.outsideCode(out);
+      scratch_.codes[size_t(slots[i]) * 2 + 1] = planes_.clipCode(out);
+    }
   }
 
   // The slot of the shaded vertex at position `pos` of the draw, shading it

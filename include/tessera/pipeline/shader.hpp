@@ -82,8 +82,13 @@ template <int N>
 using FragmentFunction = void (*)(const void* shader, const FragmentInput<Float<N>>& in,
                                   FragmentOutput<Float<N>>& out);
 
+template <int N>
+using VertexFunction = void (*)(const void* shader, const VertexInput<Float<N>>& in,
+                                VertexOutput<Float<N>>& out);
+
 struct ShaderTable {
   void (*vertex)(const void* shader, const VertexInput<VertexLanes>& in, VertexOutput<VertexLanes>& out);
+  VertexFunction<8> vertex8;  // the fast path: 8 vertices at once
   FragmentFunction<4> fragment;
   // The fast path's wider entries: 2 and 4 quads side by side, lanes 4q..4q+3
   // being quad q (its pixels in quad lane order).
@@ -121,21 +126,17 @@ template <class VS, class FS> struct ShaderTableFor {
   static_assert(VS::kVaryingCount >= 0 && VS::kVaryingCount <= kMaxVaryings, "too many varyings");
   static_assert(colorOutputsOf<FS>() >= 0 && colorOutputsOf<FS>() <= kMaxColorTargets,
                 "too many colour outputs");
-  static void vertex(const void* s, const VertexInput<VertexLanes>& in, VertexOutput<VertexLanes>& out) {
+  template <int N>
+  static void vertexN(const void* s, const VertexInput<Float<N>>& in, VertexOutput<Float<N>>& out) {
     (*static_cast<const VS*>(s))(in, out);
   }
   template <int N>
   static void fragment(const void* s, const FragmentInput<Float<N>>& in, FragmentOutput<Float<N>>& out) {
     (*static_cast<const FS*>(s))(in, out);
   }
-  static constexpr ShaderTable kTable{&vertex,
-                                      &fragment<4>,
-                                      &fragment<8>,
-                                      &fragment<16>,
-                                      VS::kVaryingCount,
-                                      interpolationOf<VS>(),
-                                      colorOutputsOf<FS>(),
-                                      mayDiscardOf<FS>(),
+  static constexpr ShaderTable kTable{&vertexN<1>,           &vertexN<8>,          &fragment<4>,
+                                      &fragment<8>,          &fragment<16>,        VS::kVaryingCount,
+                                      interpolationOf<VS>(), colorOutputsOf<FS>(), mayDiscardOf<FS>(),
                                       writesDepthOf<FS>()};
 };
 }  // namespace detail
