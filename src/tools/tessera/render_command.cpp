@@ -1,10 +1,17 @@
-// `tessera render`: renders a scene (for now only the built-in demo) to a PNG file.
+// `tessera render`: renders a scene file (glTF, GLB, OBJ, PLY) or, without one, the built-in demo scene
+// to a PNG file.
 //
-//   tessera render [scene] [-o/--output PATH] [--size WxH] [--stats]
+//   tessera render [scene] [-o/--output PATH] [--size WxH] [--camera N] [--eye X,Y,Z --target X,Y,Z]
+//                  [--ortho] [--shading flat|gouraud|phong|pbr] [--fog MODE[:range]] [--fog-color C]
+//                  [--background C] [--exposure E] [--tonemap clamp|reinhard|aces] [--no-cull]
+//                  [--threads N] [--stats]
 //
-// Exit codes: 0 written; 2 bad arguments, an unsupported scene file, or an error
-// while rendering or writing (nothing is written then: writePng is atomic).
+// Exit codes: 0 written; 2 bad arguments, a scene file that cannot be loaded, or an error while
+// rendering or writing. Every option value is checked before the scene is loaded, and nothing is
+// written on an error (writePng is atomic).
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -12,71 +19,153 @@
 #include <tessera/core/limits.hpp>
 #include <tessera/image/image.hpp>
 #include <tessera/image/png.hpp>
+#include <tessera/pipeline/renderer.hpp>
 #include <tessera/pipeline/resources.hpp>
 #include <tessera/pipeline/stats.hpp>
+#include <tessera/scene/load.hpp>
+#include <tessera/scene/render.hpp>
 
 #include "demo/demo_scene.hpp"
 #include "tools/tessera/commands.hpp"
+#include "tools/tessera/render_args.hpp"
 
 namespace tessera::cli {
 namespace {
 
-struct RenderOptions {
+struct RenderCommandOptions {
   std::string scene;
-  std::string output = "demo.png";
+  std::string output;  // default: demo.png, or the scene file's stem + ".png"
   std::string size = "1280x720";
+  int camera = -1;
+  std::string eye, target;
+  bool ortho = false;
+  std::string shading = "auto";
+  std::string fog, fogColour = "0.7,0.75,0.8", background;
+  float exposure = 1.0f;
+  std::string toneMap = "clamp";
+  bool noCull = false;
+  int threads = 0;
   bool stats = false;
 };
 
-// One side of --size: decimal digits only (no sign, spaces or suffix), 1..kMaxTargetSize.
-bool parseSide(const std::string& text, int& side) {
-  if (text.empty() || text.size() > 6) return false;
-  int value = 0;
-  for (char c : text) {
-    if (c < '0' || c > '9') return false;
-    value = value * 10 + (c - '0');
+int fail(const std::string& message) {
+  std::fprintf(stderr, "tessera: error: %s\n", message.c_str());
+  return 2;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+Image8 toImage(const ColorTarget& color) {
+  Image8 image;
+  image.width = color.width();
+  image.height = color.height();
+  image.rgba = color.toRGBA8();
+  return image;
+}
+
+// Every option value into scene::RenderOptions; false (with the message printed) on a bad one.
+bool toRenderOptions(const RenderCommandOptions& o, scene::RenderOptions& r, int& code) {
+  const auto bad = [&code](const std::string& option, const std::string& value, const std::string& expected) {
+    code = fail("invalid " + option + " '" + value + "': expected " + expected);
+    return false;
+  };
+  if (!parseShading(o.shading, r.shading))
+    return bad("--shading", o.shading, "flat, gouraud, phong, pbr or auto");
+  if (!o.background.empty() && !parseColour(o.background, r.background))
+    return bad("--background", o.background, "R,G,B with each in [0, 1], or hex RRGGBB");
+  if (!o.fog.empty()) {
+    shading::Fog fog;
+    if (!parseFog(o.fog, fog))
+      return bad("--fog", o.fog,
+                 "linear:START:END (0 <= START < END), exp:DENSITY or exp2:DENSITY (> 0), "
+                 "optionally followed by :range");
+    if (!parseColour(o.fogColour, fog.color))
+      return bad("--fog-color", o.fogColour, "R,G,B with each in [0, 1], or hex RRGGBB");
+    r.fog = fog;
   }
-  if (value < 1 || value > kMaxTargetSize) return false;
-  side = value;
+  if (!(o.exposure > 0.0f)) return bad("--exposure", std::to_string(o.exposure), "a number > 0");
+  r.exposure = o.exposure;
+  if (o.toneMap == "clamp")
+    r.toneMap = scene::ToneMap::Clamp;
+  else if (o.toneMap == "reinhard")
+    r.toneMap = scene::ToneMap::Reinhard;
+  else if (o.toneMap == "aces")
+    r.toneMap = scene::ToneMap::Aces;
+  else
+    return bad("--tonemap", o.toneMap, "clamp, reinhard or aces");
+  if (!o.eye.empty() || !o.target.empty()) {
+    scene::LookAtCamera c;
+    if (o.eye.empty() || !parseVec3(o.eye, c.eye)) return bad("--eye", o.eye, "X,Y,Z (with --target)");
+    if (o.target.empty() || !parseVec3(o.target, c.target))
+      return bad("--target", o.target, "X,Y,Z (with --eye)");
+    if (c.eye == c.target) return bad("--target", o.target, "a point other than --eye");
+    c.orthographic = o.ortho;
+    c.orthoHalfHeight = length(c.target - c.eye) * 0.5f;
+    r.lookAt = c;
+  }
+  r.orthographic = o.ortho;
+  r.camera = o.camera;
+  r.frustumCulling = !o.noCull;
   return true;
 }
 
-// "WxH" -> width, height; false for anything else, including sizes outside 1..kMaxTargetSize.
-bool parseSize(const std::string& text, int& width, int& height) {
-  const size_t x = text.find_first_of("xX");
-  if (x == std::string::npos) return false;
-  return parseSide(text.substr(0, x), width) && parseSide(text.substr(x + 1), height);
+int renderSceneFile(const RenderCommandOptions& o, const scene::RenderOptions& options, int width,
+                    int height) {
+  const auto loadStart = std::chrono::steady_clock::now();
+  const scene::Scene scene = scene::loadScene(o.scene);
+  const double loadSeconds = secondsSince(loadStart);
+  if (o.camera >= 0 && size_t(o.camera) >= scene.cameras.size()) {
+    return fail("invalid --camera " + std::to_string(o.camera) + ": " + o.scene + " has " +
+                std::to_string(scene.cameras.size()) + " camera(s)" +
+                (scene.cameras.empty() ? "" : ", numbered 0.." + std::to_string(scene.cameras.size() - 1)));
+  }
+  ColorTarget color(width, height, ColorFormat::RGBA8_UNorm);
+  DepthStencilTarget depth(width, height, DepthFormat::D32_Float);
+  Renderer renderer(o.threads);
+  scene::SceneRenderer sceneRenderer(scene);
+  const auto frameStart = std::chrono::steady_clock::now();
+  const scene::SceneRenderStats stats = sceneRenderer.render(options, color, depth, renderer);
+  const double frameSeconds = secondsSince(frameStart);
+
+  const std::string output =
+      o.output.empty() ? std::filesystem::path(o.scene).stem().string() + ".png" : o.output;
+  writePng(output, toImage(color));
+  std::printf("wrote %s (%dx%d, %s, %llu of %llu objects drawn)\n", output.c_str(), width, height,
+              o.scene.c_str(), static_cast<unsigned long long>(stats.objectsDrawn),
+              static_cast<unsigned long long>(stats.objectsVisited));
+  if (o.stats) {
+    std::printf("load_seconds %.4f\nframe_seconds %.4f\nthreads %d\n", loadSeconds, frameSeconds,
+                renderer.threadCount());
+    std::printf("%s", stats.toString().c_str());
+  }
+  for (const std::string& w : scene.warnings)
+    std::fprintf(stderr, "tessera: warning: %s: %s\n", o.scene.c_str(), w.c_str());
+  return 0;
 }
 
-int runRender(const RenderOptions& options) {
-  if (!options.scene.empty()) {
-    std::fprintf(stderr, "tessera: error: cannot render '%s': scene files are not supported yet (issue 5)\n",
-                 options.scene.c_str());
-    return 2;
-  }
+int runRender(const RenderCommandOptions& o) {
   int width = 0, height = 0;
-  if (!parseSize(options.size, width, height)) {
-    std::fprintf(stderr,
-                 "tessera: error: invalid --size '%s': expected WxH with W and H in 1..%d, e.g. 1280x720\n",
-                 options.size.c_str(), kMaxTargetSize);
-    return 2;
+  if (!parseSize(o.size, width, height)) {
+    return fail("invalid --size '" + o.size + "': expected WxH with W and H in 1.." +
+                std::to_string(kMaxTargetSize) + ", e.g. 1280x720");
   }
+  scene::RenderOptions options;
+  int code = 0;
+  if (!toRenderOptions(o, options, code)) return code;
   try {
+    if (!o.scene.empty()) return renderSceneFile(o, options, width, height);
     ColorTarget color(width, height, ColorFormat::RGBA8_UNorm);
     DepthStencilTarget depth(width, height, DepthFormat::D32_Float);
     PipelineStats stats;
     demo::renderDemoScene(color, depth, &stats);
-
-    Image8 image;
-    image.width = width;
-    image.height = height;
-    image.rgba = color.toRGBA8();
-    writePng(options.output, image);
-    std::printf("wrote %s (%dx%d, demo scene)\n", options.output.c_str(), width, height);
-    if (options.stats) std::printf("%s", stats.toString().c_str());
+    const std::string output = o.output.empty() ? "demo.png" : o.output;
+    writePng(output, toImage(color));
+    std::printf("wrote %s (%dx%d, demo scene)\n", output.c_str(), width, height);
+    if (o.stats) std::printf("%s", stats.toString().c_str());
   } catch (const Error& e) {
-    std::fprintf(stderr, "tessera: error: %s\n", e.what());
-    return 2;
+    return fail(e.what());
   }
   return 0;
 }
@@ -85,14 +174,33 @@ int runRender(const RenderOptions& options) {
 
 void addRenderCommand(CLI::App& app, int& exitCode) {
   // The options live as long as the callback that reads them (CLI11 keeps both).
-  auto options = std::make_shared<RenderOptions>();
-  CLI::App* render =
-      app.add_subcommand("render", "Render a scene (default: the built-in demo scene) to a PNG file");
-  render->add_option("scene", options->scene, "Scene file to render (not supported yet, issue 5)");
-  render->add_option("-o,--output", options->output, "PNG file to write")->capture_default_str();
-  render->add_option("--size", options->size, "Image size as WxH")->capture_default_str();
-  render->add_flag("--stats", options->stats, "Print the pipeline statistics of the frame");
-  render->callback([options, &exitCode] { exitCode = runRender(*options); });
+  auto o = std::make_shared<RenderCommandOptions>();
+  CLI::App* render = app.add_subcommand(
+      "render", "Render a scene file (glTF, GLB, OBJ, PLY; default: the built-in demo scene) to a PNG file");
+  render->add_option("scene", o->scene, "Scene file to render (.gltf, .glb, .obj, .ply)");
+  render->add_option("-o,--output", o->output,
+                     "PNG file to write (default: demo.png, or SCENE's name + .png)");
+  render->add_option("--size", o->size, "Image size as WxH")->capture_default_str();
+  render
+      ->add_option("--camera", o->camera, "Use the scene file's camera N (0-based; default: frame the scene)")
+      ->check(CLI::NonNegativeNumber);
+  render->add_option("--eye", o->eye, "Look-at camera position X,Y,Z (with --target)");
+  render->add_option("--target", o->target, "Look-at camera target X,Y,Z (with --eye)");
+  render->add_flag("--ortho", o->ortho, "Orthographic projection for the automatic or look-at camera");
+  render->add_option("--shading", o->shading, "flat, gouraud, phong (classic materials) or pbr (glTF BRDF)")
+      ->capture_default_str();
+  render->add_option("--fog", o->fog, "Fog: linear:START:END, exp:DENSITY or exp2:DENSITY [:range]");
+  render->add_option("--fog-color", o->fogColour, "Fog colour R,G,B in [0, 1] or hex RRGGBB")
+      ->capture_default_str();
+  render->add_option("--background", o->background, "Background colour R,G,B in [0, 1] or hex RRGGBB");
+  render->add_option("--exposure", o->exposure, "Linear exposure factor before the tone map")
+      ->capture_default_str();
+  render->add_option("--tonemap", o->toneMap, "Tone map: clamp, reinhard or aces")->capture_default_str();
+  render->add_flag("--no-cull", o->noCull, "Draw every object (no view-frustum culling)");
+  render->add_option("--threads", o->threads, "Render threads (default: TESSERA_THREADS or all cores)")
+      ->check(CLI::Range(0, 256));
+  render->add_flag("--stats", o->stats, "Print scene and pipeline statistics and load / frame times");
+  render->callback([o, &exitCode] { exitCode = runRender(*o); });
 }
 
 }  // namespace tessera::cli
