@@ -1,5 +1,6 @@
 // `tessera render`, run as a program: it writes a readable PNG of the requested size (1280x720 demo.png
-// by default), exits 2 and writes nothing for a bad --size or a scene file, and --stats prints counters.
+// by default), exits 2 and writes nothing for a bad --size, a bad option or a broken scene file, renders glTF
+// / OBJ scenes, and --stats prints counters.
 #include <unistd.h>
 
 #include <cstdio>
@@ -97,11 +98,72 @@ TEST_F(CliRenderTest, LargestSideIsAccepted) {
   EXPECT_EQ(image.height, 16384);
 }
 
-TEST_F(CliRenderTest, SceneFilesAreNotSupportedYet) {
-  const RunResult r = run(dir_, "render scene.gltf -o out.png");
+std::string sceneData(const std::string& name) { return std::string(TESSERA_TEST_DATA_DIR) + "/" + name; }
+
+TEST_F(CliRenderTest, RendersAGltfFileAtTheRequestedSize) {
+  const RunResult r =
+      run(dir_, "render " + quote(sceneData("scenes/features.gltf")) + " -o out.png --size 80x60 --stats");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const Image8 image = readPng(path("out.png"));
+  EXPECT_EQ(image.width, 80);
+  EXPECT_EQ(image.height, 60);
+  EXPECT_TRUE(contains(r.output, "objects_drawn 1")) << r.output;
+  EXPECT_TRUE(contains(r.output, "objects_culled 0")) << r.output;
+  EXPECT_TRUE(contains(r.output, "triangles_submitted 1")) << r.output;
+  EXPECT_TRUE(contains(r.output, "frame_seconds ")) << r.output;
+  EXPECT_TRUE(contains(r.output, "fragments_shaded ")) << r.output;
+}
+
+TEST_F(CliRenderTest, DefaultOutputIsTheSceneNameAndOptionsAreAccepted) {
+  const RunResult r = run(dir_, "render " + quote(sceneData("scenes/polygons.obj")) +
+                                    " --size 40x30 --shading gouraud --fog exp2:0.3 --fog-color ff8000"
+                                    " --background 0.1,0.2,0.3 --threads 1 --camera 0 2>&1");
+  // polygons.obj has no camera: --camera 0 is refused, naming the option and the count.
   EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_TRUE(contains(r.output, "scene files are not supported yet (issue 5)")) << r.output;
+  EXPECT_TRUE(contains(r.output, "--camera 0")) << r.output;
   EXPECT_TRUE(folderIsEmpty());
+  const RunResult ok =
+      run(dir_, "render " + quote(sceneData("scenes/polygons.obj")) +
+                    " --size 40x30 --shading flat --fog linear:1:20:range --background 1a2b3c");
+  ASSERT_EQ(ok.exitCode, 0) << ok.output;
+  const Image8 image = readPng(path("polygons.png"));
+  EXPECT_EQ(image.rgba[0], 0x1a);  // the top-left corner is background
+  EXPECT_EQ(image.rgba[1], 0x2b);
+  EXPECT_EQ(image.rgba[2], 0x3c);
+}
+
+TEST_F(CliRenderTest, FileCameraAndLookAtCameraRender) {
+  const std::string scene = quote(sceneData("scenes/features.gltf"));
+  EXPECT_EQ(run(dir_, "render " + scene + " -o a.png --size 32x32 --camera 1").exitCode, 0);
+  EXPECT_EQ(
+      run(dir_, "render " + scene + " -o b.png --size 32x32 --eye 11,6,5 --target 11,6,0 --ortho").exitCode,
+      0);
+  const RunResult r = run(dir_, "render " + scene + " -o c.png --size 32x32 --camera 2");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "has 2 camera(s)")) << r.output;
+}
+
+TEST_F(CliRenderTest, BadSceneOptionsExitTwoNamingTheValueAndWriteNothing) {
+  const std::string scene = quote(sceneData("scenes/features.gltf"));
+  for (const std::string args :
+       {"--shading=toon", "--fog=linear:5:1", "--fog=exp:-1", "--fog=fog", "--fog=exp:0.1 --fog-color=red",
+        "--background=1,2,3", "--background=#12345", "--tonemap=filmic", "--eye=1,2,3",
+        "--eye=1,2 --target=0,0,0", "--exposure=0"}) {
+    const RunResult r = run(dir_, "render " + scene + " -o out.png --size 16x16 " + args);
+    EXPECT_EQ(r.exitCode, 2) << args << ": " << r.output;
+    EXPECT_TRUE(contains(r.output, "invalid --")) << args << ": " << r.output;
+    EXPECT_TRUE(folderIsEmpty()) << args << " wrote a file";
+  }
+}
+
+TEST_F(CliRenderTest, MissingOrBrokenSceneFilesExitTwoNamingTheFile) {
+  for (const std::string file : {path("missing.gltf"), sceneData("broken/gltf_bad_json.gltf"),
+                                 sceneData("broken/glb_truncated.glb"), path("notes.txt")}) {
+    const RunResult r = run(dir_, "render " + quote(file) + " -o out.png --size 16x16");
+    EXPECT_EQ(r.exitCode, 2) << file << ": " << r.output;
+    EXPECT_TRUE(contains(r.output, fs::path(file).filename().string())) << file << ": " << r.output;
+    EXPECT_FALSE(fs::exists(path("out.png"))) << file;
+  }
 }
 
 TEST_F(CliRenderTest, UnwritableOutputExitsTwo) {

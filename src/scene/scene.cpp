@@ -203,10 +203,13 @@ Sampler SceneSampler::toSampler() const {
 
 Mat3f TextureTransform::matrix() const {
   const float c = tessera::cos(rotation), s = tessera::sin(rotation);
-  // The extension's GLSL: translation * rotation * scale with rotation = mat3(c, s, 0, -s, c, 0, 0, 0, 1)
-  // (column-major), i.e. rows [c -s; s c].
-  return Mat3f::fromRows({c * scale.x, -s * scale.y, offset.x},  //
-                         {s * scale.x, c * scale.y, offset.y},   //
+  // Rows [c s; -s c]: what the extension's example (offset (0, 1), rotation pi/2, scale 0.5 selects the
+  // lower-left quadrant "rotated clockwise") and the TextureTransformTest sample model (the arrow must
+  // hit the green marker, not the red "opposite direction" one) require, and what viewers implement.
+  // Read as column-major the extension's GLSL mat3(c, s, 0, -s, c, 0, 0, 0, 1) would be the transpose,
+  // which sends (0, 1)-offset uvs outside [0, 1] in its own example.
+  return Mat3f::fromRows({c * scale.x, s * scale.y, offset.x},   //
+                         {-s * scale.x, c * scale.y, offset.y},  //
                          {0.0f, 0.0f, 1.0f});
 }
 

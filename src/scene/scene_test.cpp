@@ -148,10 +148,20 @@ TEST(SceneModel, TextureTransformFollowsTheExtensionsMatrix) {
   TextureTransform t;
   t.rotation = kPi / 2;
   const Mat3f m = t.matrix();
-  // KHR_texture_transform: rotation = mat3(c, s, 0, -s, c, 0, 0, 0, 1) (columns): (1, 0) -> (0, 1).
+  // Rows [c s; -s c] (scene.cpp says why): (1, 0) -> (0, -1).
   const Vec3f r = m * Vec3f(1, 0, 1);
   EXPECT_NEAR(r.x, 0.0f, 1e-6f);
-  EXPECT_NEAR(r.y, 1.0f, 1e-6f);
+  EXPECT_NEAR(r.y, -1.0f, 1e-6f);
+  // The extension's example: offset (0, 1), rotation pi/2, scale 0.5 maps the unit square onto the
+  // lower-left quadrant u in [0, 0.5], v in [0.5, 1].
+  t = {{0.0f, 1.0f}, kPi / 2, {0.5f, 0.5f}};
+  for (const Vec3f uv : {Vec3f(0, 0, 1), Vec3f(1, 0, 1), Vec3f(0, 1, 1), Vec3f(1, 1, 1)}) {
+    const Vec3f q = t.matrix() * uv;
+    EXPECT_GE(q.x, -1e-6f);
+    EXPECT_LE(q.x, 0.5f + 1e-6f);
+    EXPECT_GE(q.y, 0.5f - 1e-6f);
+    EXPECT_LE(q.y, 1.0f + 1e-6f);
+  }
   t = {{0.5f, 0.25f}, 0.0f, {2.0f, 4.0f}};
   expectNear(t.matrix() * Vec3f(1, 1, 1), {2.5f, 4.25f, 1.0f});
 }

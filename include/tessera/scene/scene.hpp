@@ -137,7 +137,8 @@ struct SceneTexture {
 };
 
 // KHR_texture_transform: uv' = T(offset) * R(rotation) * S(scale) * uv, rotation in radians
-// counter-clockwise in UV space (the extension's definition, applied to (u, v, 1)).
+// counter-clockwise in UV space (the extension's words; with t down the image that is R = rows [c s; -s c],
+// see matrix() in scene.cpp), applied to (u, v, 1).
 struct TextureTransform {
   Vec2f offset{0.0f, 0.0f};
   float rotation = 0.0f;
