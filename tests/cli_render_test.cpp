@@ -158,7 +158,7 @@ TEST_F(CliRenderTest, BadSceneOptionsExitTwoNamingTheValueAndWriteNothing) {
 
 TEST_F(CliRenderTest, MissingOrBrokenSceneFilesExitTwoNamingTheFile) {
   for (const std::string& file : {path("missing.gltf"), sceneData("broken/gltf_bad_json.gltf"),
-                                 sceneData("broken/glb_truncated.glb"), path("notes.txt")}) {
+                                  sceneData("broken/glb_truncated.glb"), path("notes.txt")}) {
     const RunResult r = run(dir_, "render " + quote(file) + " -o out.png --size 16x16");
     EXPECT_EQ(r.exitCode, 2) << file << ": " << r.output;
     EXPECT_TRUE(contains(r.output, fs::path(file).filename().string())) << file << ": " << r.output;
