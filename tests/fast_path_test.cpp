@@ -14,6 +14,7 @@
 #include <tessera/tessera.hpp>
 
 #include "bench/workloads.hpp"
+#include "render_test_util.hpp"
 
 namespace tessera {
 namespace {
@@ -54,18 +55,9 @@ void expectSame(const Frame& reference, const Frame& f, const std::string& what)
   EXPECT_EQ(reference.stats, f.stats) << what;
 }
 
-struct ColorVs {
-  static constexpr int kVaryingCount = 4;
-  template <class F> void operator()(const VertexInput<F>& in, VertexOutput<F>& out) const {
-    out.position = in.attributes[0];
-    for (int i = 0; i < 4; ++i) out.varyings[size_t(i)] = in.attributes[1][i];
-  }
-};
-struct ColorFs {
-  template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
-    out.colors[0] = Vec4<F>(in.varyings[0], in.varyings[1], in.varyings[2], in.varyings[3]);
-  }
-};
+// Position and colour (attributes 0 and 1) passed through; colour = varyings 0..3.
+using ColorVs = test::PassThroughVs<4>;
+using ColorFs = test::VaryingColorFs;
 // Discards where the red varying is above 0.7 and writes its own depth:
 // the late-test branch.
 struct DiscardDepthFs {

@@ -10,24 +10,16 @@
 
 #include "bench/workloads.hpp"
 #include "demo/demo_scene.hpp"
+#include "render_test_util.hpp"
 
 namespace tessera {
 namespace {
 
 constexpr int kThreadCounts[] = {1, 2, 3, 8};
 
-struct ColorVs {
-  static constexpr int kVaryingCount = 4;
-  template <class F> void operator()(const VertexInput<F>& in, VertexOutput<F>& out) const {
-    out.position = in.attributes[0];
-    for (int i = 0; i < 4; ++i) out.varyings[size_t(i)] = in.attributes[1][i];
-  }
-};
-struct ColorFs {
-  template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
-    out.colors[0] = Vec4<F>(in.varyings[0], in.varyings[1], in.varyings[2], in.varyings[3]);
-  }
-};
+// Position and colour (attributes 0 and 1) passed through; colour = varyings 0..3.
+using ColorVs = test::PassThroughVs<4>;
+using ColorFs = test::VaryingColorFs;
 
 struct Frame {
   std::vector<uint8_t> color;
