@@ -192,13 +192,14 @@ void FragmentBackend::writeColorsRgba8(ColorTarget& target, const BlendTargetSta
     s.src1 = clamp01(src1);
     const Vec4f& k = state_.blend.constant;
     s.constant = clamp01(Vec4<FragmentLanes>(k.x, k.y, k.z, k.w));
-    s.dst = {rgba8::channel(old, 0), rgba8::channel(old, 1), rgba8::channel(old, 2), rgba8::channel(old, 3)};
+    s.dst = {span::channel<4>(old, 0), span::channel<4>(old, 1), span::channel<4>(old, 2),
+             span::channel<4>(old, 3)};
     color = blend(b, s);
   }
   // Masked channels and lanes keep the stored bytes (what the reference path's
   // read-convert-write of them gives back).
   const rgba8::Words4 keep = ~(rgba8::laneWords(mask) & rgba8::channelBytes(b.writeMask));
-  rgba8::storeQuad(row0, row1, (rgba8::pack(color) & ~keep) | (old & keep));
+  rgba8::storeQuad(row0, row1, (span::pack<4>(color) & ~keep) | (old & keep));
 }
 
 void FragmentBackend::writeColors(int qx, int qy, uint32_t mask, const FragmentOutput<FragmentLanes>& out,

@@ -3,7 +3,7 @@
 // (1,1). Gathers the strip's 32-bit words (depth words or RGBA8 pixels) from
 // its two rows into lane order and scatters them back, and does per lane what
 // the reference path does per pixel: depth encoding and comparison, the
-// RGBA8 conversions (output/rgba8_quad.hpp has the rules).
+// RGBA8 conversions (for any N: the quad path uses them at N = 4).
 #pragma once
 
 #include <algorithm>
@@ -119,22 +119,26 @@ template <class F> Vec4<F> clamp01(const Vec4<F>& c) {
           simd::clamp(c.w, zero, one)};
 }
 
+// The RGBA8 conversions per lane, for any N (the quad path uses N = 4).
+template <int N> using WordsOf = simd::detail::VectorOf<uint32_t, N>;
+
 // Channel c of RGBA8 pixels as floats: byte / 255.0f (ColorTarget::read).
-template <int N> Float<N> channel(typename Lanes<N>::Words w, int c) {
+template <int N> Float<N> channel(WordsOf<N> w, int c) {
   using V = typename Float<N>::Vec;
-  const typename Lanes<N>::Ints bytes = typename Lanes<N>::Ints((w >> uint32_t(8 * c)) & 0xffu);
+  const auto bytes = simd::detail::VectorOf<int32_t, N>((w >> uint32_t(8 * c)) & 0xffu);
   return Float<N>::fromVector(__builtin_convertvector(bytes, V)) / Float<N>(255.0f);
 }
 
-// ColorTarget::write's UNorm8 rule per lane (see rgba8::toUNorm8).
-template <int N> typename Lanes<N>::Words toUNorm8(Float<N> c) {
+// ColorTarget::write's float -> UNorm8 rule per lane: 0 for NaN and c <= 0,
+// 255 from 1 up, else floor(255 c + 0.5) (truncation is floor there: positive).
+template <int N> WordsOf<N> toUNorm8(Float<N> c) {
   const Float<N> scaled = c * Float<N>(255.0f) + Float<N>(0.5f);
   const Float<N> v = simd::select(
       c > Float<N>(0.0f), simd::select(c >= Float<N>(1.0f), Float<N>(255.0f), scaled), Float<N>(0.0f));
-  return typename Lanes<N>::Words(__builtin_convertvector(v.v, typename Lanes<N>::Ints));
+  return WordsOf<N>(__builtin_convertvector(v.v, simd::detail::VectorOf<int32_t, N>));
 }
 
-template <int N> typename Lanes<N>::Words pack(const Vec4<Float<N>>& c) {
+template <int N> WordsOf<N> pack(const Vec4<Float<N>>& c) {
   return toUNorm8<N>(c.x) | (toUNorm8<N>(c.y) << 8u) | (toUNorm8<N>(c.z) << 16u) | (toUNorm8<N>(c.w) << 24u);
 }
 
