@@ -91,6 +91,23 @@ TEST(CliBench, OutWritesTheLastFrame) {
   std::filesystem::remove_all(dir);
 }
 
+// --sphere sets W4's stacks x slices: the throughput divides by 2 * stacks * slices triangles, and bad
+// shapes are refused before anything runs.
+TEST(CliBench, SphereSetsW4sTriangleCount) {
+  const RunResult r =
+      run("bench W4 --sphere 8x16 --frames 1 --warmup 0 --size 64x36 --threads 1 --json 2>/dev/null");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const double ms = std::strtod(field(r.out, "median_ms").c_str(), nullptr);
+  const double mtris = std::strtod(field(r.out, "throughput").c_str(), nullptr);
+  ASSERT_GT(ms, 0.0) << r.out;
+  EXPECT_NEAR(mtris * ms * 1000.0, 2.0 * 8 * 16, 0.01 * 2 * 8 * 16) << r.out;
+  for (const char* bad : {"8", "0x16", "8x", "x16", "8x16x2", "-8x16", "4096x8192"}) {
+    const RunResult refused = run(std::string("bench W4 --frames 1 --sphere ") + bad + " 2>&1");
+    EXPECT_EQ(refused.exitCode, 2) << bad;
+    EXPECT_NE(refused.out.find("--sphere"), std::string::npos) << bad << ": " << refused.out;
+  }
+}
+
 TEST(CliBench, UnknownOrMissingWorkloadsExit2) {
   EXPECT_EQ(run("bench W9 2>/dev/null").exitCode, 2);
   // W5 (shadow map + 4x MSAA) is not implemented yet; W3 is (its run is checked below).

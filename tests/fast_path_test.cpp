@@ -45,6 +45,7 @@ struct Frame {
   std::vector<uint8_t> stencil;
   std::string stats;
   uint64_t blocksRejected = 0;
+  uint64_t blocksRasterized = 0;
 };
 
 void expectSame(const Frame& reference, const Frame& f, const std::string& what) {
@@ -247,6 +248,7 @@ Frame renderWorkload(const std::string& id, const Config& c) {
   }
   f.stats = sharedStats(w->stats());
   f.blocksRejected = w->stats().blocksRejectedHiZ;
+  f.blocksRasterized = w->stats().blocksRasterized;
   return f;
 }
 
@@ -259,10 +261,14 @@ TEST(FastPath, WorkloadsMatchTheReferenceAtEveryLaneWidth) {
 }
 
 TEST(FastPath, W1RejectsTheHiddenQuadsByBlocks) {
-  const Frame f = renderWorkload("W1", {RenderPath::Fast, 8, 1});
-  // 320x180 has 40x23 blocks (the last row half outside); quads 1..15 are
-  // hidden everywhere but in the blocks the diagonal cuts.
-  EXPECT_GT(f.blocksRejected, 15u * 40u * 20u);
+  for (const int threads : {1, 2}) {
+    const Frame f = renderWorkload("W1", {RenderPath::Fast, 8, threads});
+    // Each of the 16 quads meets the same blocks, and quads 1..15 are hidden
+    // in all of them: also in the blocks the diagonal cuts, whose bounds
+    // become exact once quad 0's two triangles have both written there.
+    ASSERT_EQ(f.blocksRasterized % 16, 0u);
+    EXPECT_EQ(f.blocksRejected, f.blocksRasterized / 16 * 15) << threads << " threads";
+  }
 }
 
 TEST(FastPath, BadLaneWidthsAreRefused) {

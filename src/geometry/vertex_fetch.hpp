@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstring>
 
 #include <tessera/pipeline/resources.hpp>
 #include <tessera/pipeline/shader.hpp>
@@ -33,12 +34,23 @@ class VertexFetcher {
     for (int k = 0; k < attributeCount_; ++k) {
       const Attribute& a = attributes_[k];
       Vec4<Float<N>>& dst = out.attributes[a.location];
+      // Float1..Float4, the common case, as decodeAttribute reads them (the
+      // same bits) without its per-component switch.
+      const int floats = a.format <= VertexFormat::Float4 ? int(a.format) - int(VertexFormat::Float1) + 1 : 0;
       for (int i = 0; i < N; ++i) {
         const uint32_t vertex = vertices[i < count ? i : count - 1];
         const uint64_t element = a.rate == VertexRate::PerVertex
                                      ? vertex
                                      : uint64_t(firstInstance) + (instanceIndex - firstInstance) / a.divisor;
-        const Vec4f v = decodeAttribute(a.format, a.base + element * a.stride + a.offset);
+        const std::byte* p = a.base + element * a.stride + a.offset;
+        Vec4f v(0.0f, 0.0f, 0.0f, 1.0f);
+        if (floats) {
+          float c[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+          std::memcpy(c, p, sizeof(float) * size_t(floats));
+          v = {c[0], c[1], c[2], c[3]};
+        } else {
+          v = decodeAttribute(a.format, p);
+        }
         dst.x.set(i, v.x);
         dst.y.set(i, v.y);
         dst.z.set(i, v.z);

@@ -82,7 +82,7 @@ bool FragmentBackend::testDepthStencil(int x, int y, float z, bool frontFacing, 
   if (stencil) *stencil = applyStencilOp(face.passOp, *stencil, face.reference, face.writeMask);
   if (state_.depth.testEnable && state_.depth.writeEnable) {
     *depth = incoming;
-    if (tracked_) tracked_->add(incoming);
+    if (tracked_) tracked_->add(incoming, x, y);
   }
   return true;
 }
@@ -106,7 +106,7 @@ uint32_t FragmentBackend::testDepthQuad(int qx, int qy, FragmentLanes z, uint32_
     for (uint32_t m = pass; m; m &= m - 1) {
       const int i = std::countr_zero(m);
       *p[i] = word[i];
-      if (tracked_) tracked_->add(word[i]);
+      if (tracked_) tracked_->add(word[i], qx + kLaneX[i], qy + kLaneY[i]);
     }
   }
   return pass;
@@ -274,9 +274,7 @@ void FragmentBackend::shadeSpan(int qx, int qy, uint32_t coverage, FragmentInput
     if (state_.depth.writeEnable && pass) {
       const typename L::Words written = L::select(pass, word, stored);
       L::scatter(row0, row1, written);
-      if (tracked_) {
-        for (uint32_t m = pass; m; m &= m - 1) tracked_->add(word[std::countr_zero(m)]);
-      }
+      if (tracked_) tracked_->add(span::blockWrites<N>(pass, word, qx, qy));
     }
     return pass;
   };

@@ -17,10 +17,12 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstring>
 
 #include <tessera/core/limits.hpp>
 #include <tessera/pipeline/resources.hpp>
 #include <tessera/pipeline/state.hpp>
+#include <tessera/simd/lanes.hpp>
 
 namespace tessera::output {
 
@@ -48,16 +50,25 @@ inline bool rejectsBlock(CompareOp op, uint32_t triLo, uint32_t triHi, DepthBoun
   return false;
 }
 
-// The depth words one block's shading wrote, gathered by the back end.
+// The depth words written into one block, and which of its pixels they
+// went to (bit (y % 8) * 8 + x % 8): gathered by the back end while one
+// triangle shades the block, and accumulated per block over a batch.
 struct BlockDepthWrites {
   uint32_t lo = ~0u, hi = 0;
-  int count = 0;  // pixels written (each at most once per triangle)
-  void add(uint32_t w) {
+  uint64_t pixels = 0;
+  void add(uint32_t w, int x, int y) {
     lo = std::min(lo, w);
     hi = std::max(hi, w);
-    ++count;
+    pixels |= uint64_t(1) << ((y % kBlockSize) * kBlockSize + x % kBlockSize);
   }
+  void add(const BlockDepthWrites& w) {
+    lo = std::min(lo, w.lo);
+    hi = std::max(hi, w.hi);
+    pixels |= w.pixels;
+  }
+  static constexpr uint64_t kAllPixels = ~uint64_t(0);
 };
+static_assert(kBlockSize * kBlockSize == 64);
 
 class TileDepthBounds {
  public:
@@ -67,6 +78,7 @@ class TileDepthBounds {
     x0_ = x0;
     y0_ = y0;
     known_.fill(false);
+    written_.fill(BlockDepthWrites{});
     tileKnown_ = false;
   }
 
@@ -96,14 +108,25 @@ class TileDepthBounds {
     return bounds_[size_t(i)];
   }
 
-  // Accounts for the words a triangle wrote into block (bx, by): exact when
-  // it overwrote all 64 pixels, else the old bounds widened to include them.
+  // Accounts for the words a triangle wrote into block (bx, by). Every
+  // pixel now holds the last word written to it, so once the writes since
+  // some point have reached all 64 pixels, their range bounds the block
+  // exactly as well as conservatively: a triangle that overwrote the whole
+  // block restarts that range, and partial writes (two triangles meeting
+  // along a diagonal) complete it. Until then the old bounds widen.
   void update(int bx, int by, const BlockDepthWrites& w) {
-    if (w.count == 0) return;
+    if (w.pixels == 0) return;
     tileKnown_ = false;
     const size_t i = size_t(by * kTileBlocks + bx);
-    if (w.count == kBlockSize * kBlockSize) {
-      bounds_[i] = {w.lo, w.hi};
+    BlockDepthWrites& since = written_[i];
+    const uint64_t all = pixelsInTarget(bx, by);
+    if ((w.pixels & all) == all) {
+      since = w;
+    } else {
+      since.add(w);
+    }
+    if ((since.pixels & all) == all) {
+      bounds_[i] = {since.lo, since.hi};
     } else {
       const DepthBounds b = get(bx, by);
       bounds_[i] = {std::min(b.lo, w.lo), std::max(b.hi, w.hi)};
@@ -112,10 +135,36 @@ class TileDepthBounds {
   }
 
  private:
+  // The pixels of block (bx, by) that lie in the target (all 64 but at a
+  // right or bottom edge that cuts the block).
+  uint64_t pixelsInTarget(int bx, int by) const {
+    const int w = std::clamp(ds_->width() - (x0_ + bx * kBlockSize), 0, kBlockSize);
+    const int h = std::clamp(ds_->height() - (y0_ + by * kBlockSize), 0, kBlockSize);
+    if (w == kBlockSize && h == kBlockSize) return BlockDepthWrites::kAllPixels;
+    const uint64_t row = (uint64_t(1) << w) - 1;
+    uint64_t m = 0;
+    for (int y = 0; y < h; ++y) m |= row << (y * kBlockSize);
+    return m;
+  }
+
   DepthBounds scan(int bx, int by) const {
     DepthBounds b{~0u, 0};
     const int px0 = x0_ + bx * kBlockSize, py0 = y0_ + by * kBlockSize;
     const int px1 = std::min(px0 + kBlockSize, ds_->width()), py1 = std::min(py0 + kBlockSize, ds_->height());
+    if (px1 - px0 == kBlockSize) {
+      // A whole block row is one vector: min and max lane-wise, then across.
+      using Row = simd::detail::VectorOf<uint32_t, kBlockSize>;
+      Row lo{}, hi{};
+      lo += ~0u;
+      for (int y = py0; y < py1; ++y) {
+        Row w;
+        std::memcpy(&w, ds_->depthRow(y) + px0, sizeof(w));
+        lo = lo < w ? lo : w;
+        hi = hi > w ? hi : w;
+      }
+      for (int k = 0; k < kBlockSize; ++k) b = {std::min(b.lo, lo[k]), std::max(b.hi, hi[k])};
+      return b;
+    }
     for (int y = py0; y < py1; ++y) {
       const uint32_t* row = ds_->depthRow(y);
       for (int x = px0; x < px1; ++x) {
@@ -132,6 +181,7 @@ class TileDepthBounds {
   bool tileKnown_ = false;
   DepthBounds tile_{};
   std::array<DepthBounds, kTileBlocks * kTileBlocks> bounds_{};
+  std::array<BlockDepthWrites, kTileBlocks * kTileBlocks> written_{};
 };
 
 }  // namespace tessera::output

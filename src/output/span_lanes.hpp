@@ -15,6 +15,8 @@
 #include <tessera/pipeline/state.hpp>
 #include <tessera/simd/lanes.hpp>
 
+#include "output/hierarchical_z.hpp"
+
 namespace tessera::output::span {
 
 template <int N> struct Lanes {
@@ -24,14 +26,16 @@ template <int N> struct Lanes {
   using Row = simd::detail::VectorOf<uint32_t, N / 2>;  // the strip's words in one row
 
   // Pixel offsets of lane i from the strip's top-left pixel.
+  static constexpr int laneX(int i) { return 2 * (i / 4) + (i & 1); }
+  static constexpr int laneY(int i) { return (i >> 1) & 1; }
   static Float<N> offsetX() {
     Float<N> r;
-    for (int i = 0; i < N; ++i) r.set(i, float(2 * (i / 4) + (i & 1)));
+    for (int i = 0; i < N; ++i) r.set(i, float(laneX(i)));
     return r;
   }
   static Float<N> offsetY() {
     Float<N> r;
-    for (int i = 0; i < N; ++i) r.set(i, float((i >> 1) & 1));
+    for (int i = 0; i < N; ++i) r.set(i, float(laneY(i)));
     return r;
   }
 
@@ -105,6 +109,26 @@ template <int N> uint32_t compareWords(CompareOp op, typename Lanes<N>::Words a,
     case CompareOp::Always: return N == 32 ? ~0u : (1u << N) - 1u;
   }
   return Lanes<N>::bitsOf(m);
+}
+
+// The hierarchical-Z record of the words of lanes `bits` written by the span
+// at (qx, qy): their range and their pixels in the 8x8 block.
+template <int N> BlockDepthWrites blockWrites(uint32_t bits, typename Lanes<N>::Words words, int qx, int qy) {
+  using L = Lanes<N>;
+  const typename L::Words lo = L::select(bits, words, typename L::Words{} + ~0u);
+  const typename L::Words hi = L::select(bits, words, typename L::Words{});
+  BlockDepthWrites w;
+  for (int i = 0; i < N; ++i) {
+    w.lo = std::min(w.lo, lo[i]);
+    w.hi = std::max(w.hi, hi[i]);
+  }
+  // Quad q's lanes 4q, 4q + 1 (top row) and 4q + 2, 4q + 3 (bottom row).
+  const int shift = (qy % kBlockSize) * kBlockSize + qx % kBlockSize;
+  for (int q = 0; q < N / 4; ++q) {
+    const uint64_t top = (bits >> (4 * q)) & 3u, bottom = (bits >> (4 * q + 2)) & 3u;
+    w.pixels |= (top | bottom << kBlockSize) << (shift + 2 * q);
+  }
+  return w;
 }
 
 template <int N> uint32_t quadsWithLanes(uint32_t bits) {

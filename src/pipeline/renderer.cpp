@@ -505,11 +505,26 @@ class DrawContext {
     const int tilesY = (extent_.height + kTileSize - 1) / kTileSize;
     bins_.resize(size_t(tilesX) * size_t(tilesY));
     for (auto& bin : bins_) bin.clear();
+    // Single-sampled coverage is decided at pixel centres (multisampled at
+    // sample positions, which the centres' edge test does not bound).
+    const bool centreCoverage = setup_.samples == 1;
     for (uint32_t i = 0; i < batch_.size(); ++i) {
-      const setup::PixelRect& r = batch_[i]->setup.bounds;
-      for (int ty = r.y0 / kTileSize; ty <= (r.y1 - 1) / kTileSize; ++ty) {
-        for (int tx = r.x0 / kTileSize; tx <= (r.x1 - 1) / kTileSize; ++tx)
+      const setup::TriangleSetup& t = batch_[i]->setup;
+      const setup::PixelRect& r = t.bounds;
+      const int tx0 = r.x0 / kTileSize, tx1 = (r.x1 - 1) / kTileSize;
+      const int ty0 = r.y0 / kTileSize, ty1 = (r.y1 - 1) / kTileSize;
+      const bool oneTile = tx0 == tx1 && ty0 == ty1;
+      for (int ty = ty0; ty <= ty1; ++ty) {
+        for (int tx = tx0; tx <= tx1; ++tx) {
+          // A large triangle's bounding box holds tiles that no edge test can
+          // cover (half of them for a full-screen triangle): binned, each
+          // would cost a walk over its blocks.
+          const setup::PixelRect tileRect{std::max(r.x0, tx * kTileSize), std::max(r.y0, ty * kTileSize),
+                                          std::min(r.x1, (tx + 1) * kTileSize),
+                                          std::min(r.y1, (ty + 1) * kTileSize)};
+          if (!oneTile && centreCoverage && t.missesRect(tileRect)) continue;
           bins_[size_t(ty * tilesX + tx)].push_back(i);
+        }
       }
     }
     const int workers = pool_ ? pool_->threadCount() : 1;

@@ -42,7 +42,11 @@ uint8_t toUNorm8(float c) {
 }  // namespace
 
 ColorTarget::ColorTarget(int width, int height, ColorFormat format, int samples)
-    : width_(width), height_(height), samples_(samples), format_(format) {
+    : width_(width),
+      height_(height),
+      samples_(samples),
+      format_(format),
+      bytesPerPixel_(colorFormatSize(format)) {
   checkTargetSize("ColorTarget", width, height);
   checkSamples("ColorTarget", samples);
   if (colorFormatSize(format) == 0) {

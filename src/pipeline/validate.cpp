@@ -209,24 +209,6 @@ uint32_t restartIndex(IndexType type) {
   return 0xFFFFFFFFu;
 }
 
-uint32_t readIndex(const VertexInputs& in, uint64_t i) {
-  const std::byte* p = in.indexBuffer->bytes().data() + in.indexOffset;
-  switch (in.indexType) {
-    case IndexType::UInt8: return uint32_t(uint8_t(p[i]));
-    case IndexType::UInt16: {
-      uint16_t v;
-      std::memcpy(&v, p + 2 * i, 2);
-      return v;
-    }
-    case IndexType::UInt32: {
-      uint32_t v;
-      std::memcpy(&v, p + 4 * i, 4);
-      return v;
-    }
-  }
-  return 0;
-}
-
 DrawExtent validateDraw(const Framebuffer& fb, const PipelineState& state, const VertexInputs& inputs,
                         const ShaderSet& shaders, const DrawArgs& args) {
   if (!shaders.table || !shaders.vertexShader || !shaders.fragmentShader) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 
 #include <tessera/pipeline/renderer.hpp>
 
@@ -19,7 +20,24 @@ DrawExtent validateDraw(const Framebuffer& fb, const PipelineState& state, const
                         const ShaderSet& shaders, const DrawArgs& args);
 
 // The index at position i of an indexed draw (the buffer was validated).
-uint32_t readIndex(const VertexInputs& inputs, uint64_t i);
+// Inline: the front end reads every index twice (marking, then assembly).
+inline uint32_t readIndex(const VertexInputs& in, uint64_t i) {
+  const std::byte* p = in.indexBuffer->bytes().data() + in.indexOffset;
+  switch (in.indexType) {
+    case IndexType::UInt8: return uint32_t(uint8_t(p[i]));
+    case IndexType::UInt16: {
+      uint16_t v;
+      std::memcpy(&v, p + 2 * i, 2);
+      return v;
+    }
+    case IndexType::UInt32: {
+      uint32_t v;
+      std::memcpy(&v, p + 4 * i, 4);
+      return v;
+    }
+  }
+  return 0;
+}
 uint32_t restartIndex(IndexType type);
 
 }  // namespace tessera::pipeline

@@ -100,7 +100,7 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
     const int a = i == 2 ? 0 : i + 1, b = i == 0 ? 2 : (i == 1 ? 0 : 1);
     stepX[i] = -(t.y[b] - t.y[a]) * kSubpixelOne;
     stepY[i] = (t.x[b] - t.x[a]) * kSubpixelOne;
-    minInside[i] = t.topLeft[i] ? 0 : 1;  // covered: E_i >= minInside[i] (the top-left rule)
+    minInside[i] = t.minInside(i);  // covered: E_i >= minInside[i] (the top-left rule)
   }
   // Edge values of pixels 0..7 of a block row relative to its first pixel.
   Int64x8 rowSteps[3];
@@ -111,18 +111,22 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
     return t.edge(i, int64_t(px) * kSubpixelOne + kHalf, int64_t(py) * kSubpixelOne + kHalf);
   };
 
+  // The level above the blocks: r lies outside an edge (nothing to do), or
+  // inside some edges, which then need no test in any block.
+  bool edgeInside[3];
+  for (int i = 0; i < 3; ++i) {
+    const setup::TriangleSetup::EdgeRange e = t.edgeRange(i, r);
+    if (e.hi < minInside[i]) return;
+    edgeInside[i] = e.lo >= minInside[i];
+  }
+  const bool inside = edgeInside[0] && edgeInside[1] && edgeInside[2];
+
   const bool useHiZ = hiz && backend.hierarchicalZ();
   DepthRange range{};
   if (useHiZ) {
     range = depthRange(t, backend);
-    // The level above the blocks: the triangle covers all of r and fails
-    // against the whole tile's bounds. Counted as the blocks would be.
-    bool inside = true;
-    for (int i = 0; i < 3 && inside; ++i) {
-      const int64_t c00 = edgeAt(i, r.x0, r.y0), c10 = c00 + stepX[i] * (r.x1 - 1 - r.x0);
-      const int64_t c01 = c00 + stepY[i] * (r.y1 - 1 - r.y0), c11 = c10 + stepY[i] * (r.y1 - 1 - r.y0);
-      inside = std::min({c00, c10, c01, c11}) >= minInside[i];
-    }
+    // The triangle covers all of r and fails against the whole tile's
+    // bounds. Counted as the blocks would be.
     if (inside && output::rejectsBlock(backend.depthCompare(), range.lo, range.hi, hiz->tile())) {
       const uint64_t blocksX = uint64_t((r.x1 - 1) / kBlockSize - r.x0 / kBlockSize + 1);
       const uint64_t blocksY = uint64_t((r.y1 - 1) / kBlockSize - r.y0 / kBlockSize + 1);
@@ -148,19 +152,18 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
       // The block's pixels inside r.
       const int x0 = std::max(bx, r.x0), x1 = std::min(bx + kBlockSize, r.x1);
       const int y0 = std::max(by, r.y0), y1 = std::min(by + kBlockSize, r.y1);
-      bool outside = false, inside = true;
+      bool outside = false, blockInside = true;
       for (int i = 0; i < 3 && !outside; ++i) {
-        const int64_t c00 = edgeAt(i, x0, y0), c10 = c00 + stepX[i] * (x1 - 1 - x0);
-        const int64_t c01 = c00 + stepY[i] * (y1 - 1 - y0), c11 = c10 + stepY[i] * (y1 - 1 - y0);
-        const int64_t hi = std::max({c00, c10, c01, c11}), lo = std::min({c00, c10, c01, c11});
-        outside = hi < minInside[i];
-        inside = inside && lo >= minInside[i];
+        if (edgeInside[i]) continue;
+        const setup::TriangleSetup::EdgeRange e = t.edgeRange(i, {x0, y0, x1, y1});
+        outside = e.hi < minInside[i];
+        blockInside = blockInside && e.lo >= minInside[i];
       }
       if (outside) continue;
 
       // Coverage of the block, bit (y - by) * 8 + (x - bx).
       uint64_t mask = 0;
-      if (inside) {
+      if (blockInside) {
         const uint64_t row = ((1ull << (x1 - x0)) - 1) << (x0 - bx);
         for (int y = y0; y < y1; ++y) mask |= row << ((y - by) * kBlockSize);
       } else {

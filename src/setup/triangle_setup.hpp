@@ -14,6 +14,7 @@
 // edge is a top edge (horizontal, the triangle below it) or a left edge.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 
@@ -47,6 +48,30 @@ struct TriangleSetup {
   int64_t edge(int i, int64_t px, int64_t py) const {
     const int a = i == 2 ? 0 : i + 1, b = i == 0 ? 2 : (i == 1 ? 0 : 1);
     return (x[b] - x[a]) * (py - y[a]) - (y[b] - y[a]) * (px - x[a]);
+  }
+  // The least and greatest E_i over the pixel centres of the non-empty pixel
+  // rectangle r: E_i is linear, so they lie at r's corner pixels.
+  struct EdgeRange {
+    int64_t lo, hi;
+  };
+  EdgeRange edgeRange(int i, const PixelRect& r) const {
+    constexpr int64_t kHalf = kSubpixelOne / 2;
+    const int a = i == 2 ? 0 : i + 1, b = i == 0 ? 2 : (i == 1 ? 0 : 1);
+    const int64_t stepX = -(y[b] - y[a]) * kSubpixelOne, stepY = (x[b] - x[a]) * kSubpixelOne;
+    const int64_t c00 = edge(i, int64_t(r.x0) * kSubpixelOne + kHalf, int64_t(r.y0) * kSubpixelOne + kHalf);
+    const int64_t dx = stepX * (r.x1 - 1 - r.x0), dy = stepY * (r.y1 - 1 - r.y0);
+    return {c00 + std::min<int64_t>(dx, 0) + std::min<int64_t>(dy, 0),
+            c00 + std::max<int64_t>(dx, 0) + std::max<int64_t>(dy, 0)};
+  }
+  // The least E_i of a covered pixel centre (the top-left rule).
+  int64_t minInside(int i) const { return topLeft[i] ? 0 : 1; }
+  // Whether no pixel centre of the non-empty rectangle r is covered by an
+  // edge test (a conservative reject: r may still miss the triangle).
+  bool missesRect(const PixelRect& r) const {
+    for (int i = 0; i < 3; ++i) {
+      if (edgeRange(i, r).hi < minInside(i)) return true;
+    }
+    return false;
   }
   // Whether the pixel centre with edge values e is covered (top-left rule).
   bool covers(const int64_t e[3]) const {

@@ -84,7 +84,7 @@ class ColorTarget {
   int height() const { return height_; }
   int samples() const { return samples_; }
   ColorFormat format() const { return format_; }
-  uint32_t bytesPerPixel() const { return colorFormatSize(format_); }
+  uint32_t bytesPerPixel() const { return bytesPerPixel_; }
   size_t rowPitch() const { return size_t(width_) * bytesPerPixel(); }
   size_t planeBytes() const { return rowPitch() * size_t(height_); }
 
@@ -119,6 +119,7 @@ class ColorTarget {
  private:
   int width_, height_, samples_;
   ColorFormat format_;
+  uint32_t bytesPerPixel_;  // colorFormatSize(format_), kept for the per-pixel address arithmetic
   std::vector<std::byte> data_;
 };
 

@@ -30,8 +30,9 @@ struct BenchOptions {
   bool json = false;
   bool stats = false;
   std::string size;
-  std::string path;  // "fast" / "reference"; empty: the renderer's default (TESSERA_PATH)
-  int lanes = 0;     // 4, 8, 16; 0: the renderer's default (TESSERA_LANES)
+  std::string sphere;  // W4's "STACKSxSLICES"; empty: WORKLOADS.md's 512x1024
+  std::string path;    // "fast" / "reference"; empty: the renderer's default (TESSERA_PATH)
+  int lanes = 0;       // 4, 8, 16; 0: the renderer's default (TESSERA_LANES)
 };
 
 // Frame times in milliseconds; the median of an even count is the mean of the middle two, as glpeer's.
@@ -47,16 +48,16 @@ struct FrameTimes {
   double max() const { return *std::max_element(ms.begin(), ms.end()); }
 };
 
-// "WxH" with both sides in [1, kMaxTargetSize]; false for anything else.
-bool parseSize(const std::string& text, int& width, int& height) {
+// "WxH" with both sides in [1, maxSide]; false for anything else.
+bool parseSize(const std::string& text, int& width, int& height, int maxSide = kMaxTargetSize) {
   const size_t x = text.find('x');
   if (x == std::string::npos || x == 0 || x + 1 == text.size()) return false;
-  const auto side = [](const std::string& digits, int& out) {
+  const auto side = [maxSide](const std::string& digits, int& out) {
     if (digits.empty() || digits.size() > 5) return false;
     for (char c : digits)
       if (c < '0' || c > '9') return false;
     out = std::stoi(digits);
-    return out >= 1 && out <= kMaxTargetSize;
+    return out >= 1 && out <= maxSide;
   };
   return side(text.substr(0, x), width) && side(text.substr(x + 1), height);
 }
@@ -72,6 +73,16 @@ int runBench(BenchOptions options) {
   if (!options.size.empty() && !parseSize(options.size, sizes.width, sizes.height)) {
     std::fprintf(stderr, "tessera bench: --size takes WxH with sides 1..%d, not '%s'\n", kMaxTargetSize,
                  options.size.c_str());
+    return 2;
+  }
+  // 2 * stacks * slices triangles: 256x512 is 256k, 512x1024 1M, 1024x2048 4M.
+  constexpr int kMaxSphereSide = 16384;
+  if (!options.sphere.empty() && (!parseSize(options.sphere, sizes.stacks, sizes.slices, kMaxSphereSide) ||
+                                  int64_t{sizes.stacks} * sizes.slices > (int64_t{1} << 24))) {
+    std::fprintf(
+        stderr,
+        "tessera bench: --sphere takes STACKSxSLICES with sides 1..%d and at most 2^24 cells, not '%s'\n",
+        kMaxSphereSide, options.sphere.c_str());
     return 2;
   }
   std::vector<std::string> ids = options.workloads.empty() ? bench::workloadIds() : options.workloads;
@@ -171,6 +182,8 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--stats", options->stats,
                 "Print the pipeline statistics of each workload's last frame (stderr with --json)");
   cmd->add_option("--size", options->size, "Target size WxH (default 1920x1080; W4 keeps its sphere)");
+  cmd->add_option("--sphere", options->sphere,
+                  "W4's sphere as STACKSxSLICES, 2 triangles per cell (default 512x1024: 1M triangles)");
   cmd->add_option("--path", options->path, "Renderer path: fast (default) or reference (TESSERA_PATH)")
       ->check(CLI::IsMember({"fast", "reference"}));
   cmd->add_option("--lanes", options->lanes, "Fast-path lane width: 4, 8 or 16 (default 8, TESSERA_LANES)")
