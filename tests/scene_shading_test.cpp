@@ -1,10 +1,14 @@
 // Lighting, fog, alpha and cameras through the scene renderer: pixels of small scenes built in code
 // against the formulas they implement.
+#include <algorithm>
 #include <cmath>
+#include <span>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include <tessera/core/error.hpp>
+#include <tessera/math/transform.hpp>
 #include <tessera/scene/render.hpp>
 #include <tessera/shading/tonemap.hpp>
 
@@ -156,6 +160,181 @@ TEST(SceneFog, ExponentialFogMixesTowardsTheFogColourByItsFactor) {
   const double f = std::exp(-0.1 * 10.0);  // eye z distance 10
   EXPECT_NEAR(foggy.at(32, 32)[0], encoded(0.5 * f + (1.0 - f)), 1);
   EXPECT_NEAR(foggy.at(32, 32)[1], encoded(0.5 * f), 1);
+}
+
+// Exp range fog (density 0.1, red) over a grey emissive quad of 40 x 40 (two triangles) seen head-on from
+// 10 away: per pixel, the factor follows the distance to each pixel's point; per vertex, it is the
+// corners' factor (all four are sqrt(20^2 + 20^2 + 10^2) = 30 away) interpolated, so the same
+// everywhere, and much foggier in the middle than per pixel.
+TEST(SceneFog, PerVertexFogInterpolatesTheCornersFactorsAcrossALargeTriangle) {
+  scene::Scene s;
+  s.materials.push_back(test::emissiveMaterial({0.5f, 0.5f, 0.5f}));
+  test::addMeshNode(s, test::addMesh(s, test::makeQuad(20.0f, 20.0f, 0)), {0.0f, 0.0f, 0.0f});
+  scene::RenderOptions o = unlitAmbient(scene::ShadingMode::Phong);
+  shading::Fog fog;
+  fog.mode = shading::FogMode::Exp;
+  fog.density = 0.1f;
+  fog.distance = shading::FogDistance::Range;
+  fog.color = {1.0f, 0.0f, 0.0f};
+  o.fog = fog;
+  const Frame perPixel = test::renderFrame(s, o, 128, 128);
+  o.fogFrequency = scene::FogFrequency::PerVertex;
+  const Frame perVertex = test::renderFrame(s, o, 128, 128);
+  const double corner = std::exp(-0.1 * 30.0);
+  for (const auto& [px, py] : {std::pair{64, 64}, {10, 10}, {100, 30}, {127, 127}, {40, 90}}) {
+    const double x = (px + 0.5) / 32.0 - 2.0, y = 2.0 - (py + 0.5) / 32.0;
+    const double f = std::exp(-0.1 * std::sqrt(x * x + y * y + 100.0));
+    EXPECT_NEAR(perPixel.at(px, py)[0], encoded(0.5 * f + (1.0 - f)), 1) << px << "," << py;
+    EXPECT_NEAR(perPixel.at(px, py)[1], encoded(0.5 * f), 1) << px << "," << py;
+    EXPECT_NEAR(perVertex.at(px, py)[0], encoded(0.5 * corner + (1.0 - corner)), 1) << px << "," << py;
+    EXPECT_NEAR(perVertex.at(px, py)[1], encoded(0.5 * corner), 1) << px << "," << py;
+  }
+  EXPECT_GT(perPixel.at(64, 64)[1], perVertex.at(64, 64)[1] + 60);
+}
+
+// Linear eye-z fog is affine in the position, so per vertex (no vertex beyond the fog's ends) it is the
+// per-pixel fog to rounding, on a quad tilted 60 degrees so that the distance changes over it.
+TEST(SceneFog, PerVertexLinearFogMatchesPerPixelWhereTheLawIsAffine) {
+  scene::Scene s;
+  s.materials.push_back(test::emissiveMaterial({0.2f, 0.6f, 0.9f}));
+  scene::Node n;
+  n.mesh = test::addMesh(s, test::makeQuad(20.0f, 5.0f, 0));
+  n.matrix = Mat4f(rotateX(1.0471975511965976));  // z from -4.33 to 4.33: eye z 5.67 .. 14.33
+  s.addNode(n);
+  scene::RenderOptions o = unlitAmbient(scene::ShadingMode::Phong);
+  shading::Fog fog;
+  fog.mode = shading::FogMode::Linear;
+  fog.start = 0.0f;
+  fog.end = 20.0f;
+  fog.color = {1.0f, 1.0f, 1.0f};
+  o.fog = fog;
+  const Frame perPixel = test::renderFrame(s, o, 64, 64);
+  o.fogFrequency = scene::FogFrequency::PerVertex;
+  const Frame perVertex = test::renderFrame(s, o, 64, 64);
+  int checked = 0;
+  for (int y = 0; y < 64; y += 3) {
+    for (int x = 0; x < 64; x += 3) {
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(perVertex.at(x, y)[c], perPixel.at(x, y)[c], 1) << x << "," << y;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 400);
+  EXPECT_GT(perPixel.at(32, 61)[0], perPixel.at(32, 2)[0] + 20);  // the far edge (bottom) is foggier
+}
+
+// Table fog: four small quads at eye distances 3, 8.75, 17 and 30 under a table of 5 entries over
+// [5, 25]; each pixel gets the entries interpolated at its distance (clamped beyond the ends), and the
+// fog's own law (exp, dense) is not used.
+TEST(SceneFog, TableFogInterpolatesItsEntriesAtChosenDistances) {
+  const double distances[4] = {3.0, 8.75, 17.0, 30.0};
+  const float entries[5] = {1.0f, 0.9f, 0.6f, 0.2f, 0.05f};
+  const auto expected = [&](double d) {
+    const double x = std::clamp((d - 5.0) / 20.0, 0.0, 1.0) * 4.0;
+    const int i = std::min(int(std::floor(x)), 3);
+    return entries[i] + (entries[i + 1] - entries[i]) * (x - i);
+  };
+  scene::Scene s;
+  s.materials.push_back(test::emissiveMaterial({0.5f, 0.5f, 0.5f}));
+  const int quad = test::addMesh(s, test::makeQuad(0.4f, 0.4f, 0));
+  for (int i = 0; i < 4; ++i)
+    test::addMeshNode(s, quad, {-1.5f + float(i), 0.0f, float(10.0 - distances[i])});
+  scene::RenderOptions o = unlitAmbient(scene::ShadingMode::Phong);
+  o.lookAt = test::orthoFront(2.0f);
+  o.lookAt->zfar = 40.0f;
+  o.lookAt->znear = 0.5f;
+  shading::Fog fog;
+  fog.mode = shading::FogMode::Exp;
+  fog.density = 5.0f;
+  fog.color = {1.0f, 0.0f, 0.0f};
+  o.fog = fog;
+  o.fogTable = shading::FogTable::fromEntries(entries, 5.0f, 25.0f);
+  for (scene::FogFrequency frequency : {scene::FogFrequency::PerPixel, scene::FogFrequency::PerVertex}) {
+    o.fogFrequency = frequency;
+    const Frame f = test::renderFrame(s, o, 128, 128);
+    for (int i = 0; i < 4; ++i) {
+      const double factor = expected(distances[i]);
+      const int px = 16 + 32 * i;  // the quad's centre: x = -1.5 + i
+      EXPECT_NEAR(f.at(px, 64)[0], encoded(0.5 * factor + (1.0 - factor)), 1)
+          << i << " " << toString(frequency);
+      EXPECT_NEAR(f.at(px, 64)[1], encoded(0.5 * factor), 1) << i << " " << toString(frequency);
+    }
+  }
+}
+
+TEST(SceneFog, BadFogTablesAndAnisotropyAreRefusedBeforeDrawing) {
+  scene::Scene s;
+  s.materials.push_back(test::emissiveMaterial({0.5f, 0.5f, 0.5f}));
+  test::addMeshNode(s, test::addMesh(s, test::makeQuad(1.0f, 1.0f, 0)), {0.0f, 0.0f, 0.0f});
+  const float entries[3] = {1.0f, 0.5f, 0.0f};
+  const float bad[2] = {1.0f, 1.5f};
+  EXPECT_THROW(shading::FogTable::fromEntries(std::span<const float>(entries, 1), 0.0f, 1.0f), Error);
+  EXPECT_THROW(shading::FogTable::fromEntries(bad, 0.0f, 1.0f), Error);
+  EXPECT_THROW(shading::FogTable::fromEntries(entries, 2.0f, 1.0f), Error);
+  const auto refused = [&](const scene::RenderOptions& o, const std::string& words) {
+    Frame f(8, 8);
+    f.color.clear({0.25f, 0.25f, 0.25f, 1.0f});
+    Renderer renderer(1);
+    try {
+      scene::renderScene(s, o, f.color, f.depth, renderer);
+      ADD_FAILURE() << "not refused: " << words;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(f.at(4, 4)[0], 64) << "drew before refusing";
+  };
+  scene::RenderOptions o = unlitAmbient(scene::ShadingMode::Phong);
+  o.fogTable = shading::FogTable::fromEntries(entries, 0.0f, 1.0f);
+  refused(o, "fogTable is set but fog is not");
+  o.fog = shading::Fog{};
+  o.fogTable->entries[1] = -0.5f;
+  refused(o, "entry 1");
+  o.fogTable.reset();
+  o.maxAnisotropy = 0.5f;
+  refused(o, "maxAnisotropy");
+}
+
+// A light-mapped quad: base colour factor x the light map's texel (TEXCOORD_1, nearest) x the factor,
+// whatever the lights and the shading mode (Gouraud draws it per pixel like Phong).
+TEST(SceneLightMap, LightMapAloneLightsTheSurface) {
+  scene::Scene s;
+  scene::SceneImage map{"map", "", Image8(2, 1)};
+  map.pixels.rgba = {51, 102, 204, 255, 204, 51, 102, 255};  // linear 0.2, 0.4, 0.8 | 0.8, 0.2, 0.4
+  s.images.push_back(map);
+  scene::SceneTexture t;
+  t.image = 0;
+  t.sampler.magFilter = t.sampler.minFilter = Filter::Nearest;
+  t.sampler.mipFilter = MipFilter::None;
+  s.textures.push_back(t);
+  scene::Material m;
+  m.baseColorFactor = {0.5f, 0.8f, 1.0f, 1.0f};
+  m.metallicFactor = 0.0f;
+  scene::deriveClassicFromPbr(m);
+  m.lightMapTexture.texture = 0;
+  m.lightMapTexture.texCoord = 1;
+  m.lightMapFactor = {2.0f, 2.0f, 2.0f};
+  s.materials.push_back(m);
+  scene::Primitive quad = test::makeQuad(2.0f, 2.0f, 0);
+  quad.texcoords[1] = quad.texcoords[0];
+  quad.texcoords[0].assign(4, Vec2f{0.0f, 0.0f});  // only TEXCOORD_1 spans the map
+  test::addMeshNode(s, test::addMesh(s, quad), {0.0f, 0.0f, 0.0f});
+  EXPECT_NO_THROW(scene::validate(s));
+  const double base[3] = {0.5, 0.8, 1.0};
+  const double left[3] = {0.2, 0.4, 0.8}, right[3] = {0.8, 0.2, 0.4};
+  for (scene::ShadingMode mode :
+       {scene::ShadingMode::Pbr, scene::ShadingMode::Phong, scene::ShadingMode::Gouraud}) {
+    for (float intensity : {0.0f, 3.0f}) {
+      scene::RenderOptions o;
+      o.lookAt = test::orthoFront(2.0f);
+      o.shading = mode;
+      o.lightIntensity = intensity;
+      const Frame f = test::renderFrame(s, o, 64, 64);
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(f.at(16, 32)[c], encoded(base[c] * left[c] * 2.0), 1) << toString(mode) << " " << c;
+        EXPECT_NEAR(f.at(48, 32)[c], encoded(base[c] * right[c] * 2.0), 1) << toString(mode) << " " << c;
+      }
+    }
+  }
 }
 
 TEST(SceneAlpha, MaskCutOutsWriteNoDepthSoWhatIsBehindShowsThrough) {

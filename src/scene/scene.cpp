@@ -340,6 +340,7 @@ void validate(const Scene& scene) {
     checkTextureRef(m.normalTexture, scene, w + ".normalTexture");
     checkTextureRef(m.occlusionTexture, scene, w + ".occlusionTexture");
     checkTextureRef(m.emissiveTexture, scene, w + ".emissiveTexture");
+    checkTextureRef(m.lightMapTexture, scene, w + ".lightMapTexture");
     checkTextureRef(m.classic.diffuseTexture, scene, w + ".classic.diffuseTexture");
     checkTextureRef(m.classic.opacityTexture, scene, w + ".classic.opacityTexture");
     checkTextureRef(m.classic.bumpTexture, scene, w + ".classic.bumpTexture");

@@ -13,8 +13,9 @@
 //      sorted back to front by the view-space depth of their bounds' centre (stable, so ties keep
 //      traversal order), depth test on, writes off, src-alpha / one-minus-src-alpha blending (on the
 //      sRGB-encoded values the target holds, as a fixed-function pipeline without sRGB targets does);
-//   5. per fragment: material -> lighting (ShadingMode) -> exposure and tone map -> fog -> linear to
-//      sRGB encoding, all in the fragment shader.
+//   5. per fragment: material -> lighting (ShadingMode; or a light map) -> exposure and tone map ->
+//      fog -> linear to sRGB encoding, all in the fragment shader (the fog factor from the vertex
+//      shader when RenderOptions::fogFrequency is PerVertex).
 //
 // Conventions: the scene's (glTF's): right-handed, +Y up, counter-clockwise front faces; a node whose
 // world matrix has a negative determinant (a mirror) draws with clockwise front faces so culling and
@@ -32,7 +33,8 @@
 // in PBR than in the classic model (which has no 1/pi), so a white Lambertian surface looks the same.
 //
 // Errors: tessera::Error (InvalidArgument) for a camera index out of range or a camera no node uses,
-// a colour target that is not RGBA8_UNorm, targets of different sizes; nothing is drawn then.
+// a colour target that is not RGBA8_UNorm, targets of different sizes, a fog table without fog or
+// not valid, maxAnisotropy outside [1, 16]; nothing is drawn then.
 // Thread safety: one SceneRenderer per thread; the Scene must outlive it and not change.
 #pragma once
 
@@ -60,6 +62,9 @@ enum class ShadingMode : uint8_t { Auto, Flat, Gouraud, Phong, Pbr };
 const char* toString(ShadingMode mode);
 
 enum class ToneMap : uint8_t { Clamp, Reinhard, Aces };
+
+enum class FogFrequency : uint8_t { PerPixel, PerVertex };
+const char* toString(FogFrequency frequency);
 
 // A camera placed by hand (A2): gluLookAt's eye, target and up; perspective with yfov, or
 // orthographic with half-height orthoHalfHeight (the half-width follows the image's aspect).
@@ -94,10 +99,22 @@ struct RenderOptions {
   Vec3f ambientSky{0.25f, 0.26f, 0.30f};     // hemisphere ambient (linear), from +Y ...
   Vec3f ambientGround{0.10f, 0.09f, 0.08f};  // ... and from -Y
 
-  std::optional<shading::Fog> fog;        // per pixel; its colour is a display (sRGB) colour
+  // Fog (R7), off unless `fog` is set; its colour is a display (sRGB) colour. The factor is fog's law
+  // (linear, exp, exp2) or, when `fogTable` is set, the table's entry linearly interpolated at the
+  // distance (shading::FogTable: `size` factors at equal steps over [start, end], clamped beyond),
+  // the distance being fog.distance's (eye-space |z| or range). fogFrequency: computed per pixel from
+  // the interpolated position, or per vertex and the factor interpolated (cheaper, and coarse on
+  // large triangles, as OpenGL's per-vertex fog).
+  std::optional<shading::Fog> fog;
+  std::optional<shading::FogTable> fogTable;  // needs `fog`; checked by FogTable::validate()
+  FogFrequency fogFrequency = FogFrequency::PerPixel;
   Vec3f background{0.18f, 0.20f, 0.24f};  // display (sRGB) colour the target is cleared to
   float exposure = 1.0f;                  // linear scale before the tone map
   ToneMap toneMap = ToneMap::Clamp;
+
+  // The anisotropy limit of every mip-mapped texture (glTF samplers have none: 1 = isotropic), in
+  // [1, 16]; non-mipmapped textures stay isotropic.
+  float maxAnisotropy = 1.0f;
 
   bool frustumCulling = true;  // false: every primitive is drawn (the pipeline clips what is outside)
   float pointSize = 0.0f;      // points and lines, pixels; 0: max(1, round(min(width, height) / 256))

@@ -195,6 +195,14 @@ struct Material {
   float occlusionStrength = 1.0f;
   TextureRef emissiveTexture;  // sRGB RGB, multiplied with the factor
   Vec3f emissiveFactor{0.0f, 0.0f, 0.0f};
+  // A baked light map (not in glTF 2.0 core, which has no light maps; built in code): linear RGB
+  // irradiance, by convention on TEXCOORD_1 (glTF's second set, as for occlusion), times
+  // lightMapFactor (2 = the fixed-function "modulate 2x" of a map stored at half intensity). When set,
+  // it is the surface's whole light: the renderer draws the diffuse colour (PBR: the base colour;
+  // classic: the diffuse colour, each with its texture and vertex colour) x light map x factor +
+  // emissive, and ignores the lights and the ambient, which the map has baked in.
+  TextureRef lightMapTexture;
+  Vec3f lightMapFactor{1.0f, 1.0f, 1.0f};
   AlphaMode alphaMode = AlphaMode::Opaque;
   float alphaCutoff = 0.5f;  // Mask only: alpha >= cutoff is opaque, else discarded
   bool doubleSided = false;

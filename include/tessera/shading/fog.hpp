@@ -11,7 +11,9 @@
 //   F fogFactor(fog, eyePosition)                     fogFactor(fog, fogDistance(eyePosition, fog.distance))
 //   FogTable                                          D3D-style table fog: `size` factors sampled at
 //                                                     equal steps of d over [start, end], linearly
-//                                                     interpolated between entries, clamped beyond
+//                                                     interpolated between entries, clamped beyond;
+//                                                     fromFog samples a law, fromEntries takes the
+//                                                     application's own factors
 //   Vec3<F> / Vec4<F> applyFog(colour, fogColour, f)  C = f Ci + (1 - f) Cf (OpenGL 2.1 section 3.10),
 //                                                     i.e. mix(fogColour, colour, f); alpha untouched
 //
@@ -23,8 +25,10 @@
 // d < start, 0 beyond (GL leaves it undefined).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <type_traits>
 
@@ -97,6 +101,23 @@ struct FogTable {
     }
     return t;
   }
+  // A table of the given factors (OpenGL / D3D table fog as the application writes it), entry i at
+  // d_i over [start, end]. Throws InvalidArgument as fromFog does, and for an entry outside [0, 1].
+  static FogTable fromEntries(std::span<const float> factors, float start, float end) {
+    FogTable t;
+    if (factors.size() > size_t(kMaxFogTableSize)) {
+      throw Error(ErrorCode::InvalidArgument, "FogTable: " + std::to_string(factors.size()) +
+                                                  " entries, more than " + std::to_string(kMaxFogTableSize));
+    }
+    t.size = int(factors.size());
+    t.start = start;
+    t.end = end;
+    std::copy(factors.begin(), factors.end(), t.entries.begin());
+    t.validate();
+    return t;
+  }
+  // Throws InvalidArgument unless 2 <= size <= kMaxFogTableSize, start < end and every used entry is
+  // in [0, 1] (NaN included).
   void validate() const {
     if (size < 2 || size > kMaxFogTableSize) {
       throw Error(ErrorCode::InvalidArgument, "FogTable: size " + std::to_string(size) + " is not in [2, " +
@@ -105,6 +126,13 @@ struct FogTable {
     if (!(start < end)) {
       throw Error(ErrorCode::InvalidArgument,
                   "FogTable: start " + std::to_string(start) + " is not below end " + std::to_string(end));
+    }
+    for (int i = 0; i < size; ++i) {
+      const float f = entries[size_t(i)];
+      if (!(f >= 0.0f && f <= 1.0f)) {
+        throw Error(ErrorCode::InvalidArgument,
+                    "FogTable: entry " + std::to_string(i) + " is " + std::to_string(f) + ", not in [0, 1]");
+      }
     }
   }
 };

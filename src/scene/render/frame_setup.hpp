@@ -20,11 +20,14 @@ namespace tessera::scene::render {
 class TextureCache {
  public:
   explicit TextureCache(const Scene& scene) : scene_(scene) {}
-  // The slot for `ref` (an empty slot when ref is not valid or its texture has no image).
+  // The slot for `ref` (an empty slot when ref is not valid or its texture has no image); a mip-mapped
+  // sampler gets the anisotropy limit last set (RenderOptions::maxAnisotropy, validated by the caller).
   TextureSlot slot(const TextureRef& ref, bool srgb);
+  void setMaxAnisotropy(float maxAnisotropy) { maxAnisotropy_ = maxAnisotropy; }
 
  private:
   const Scene& scene_;
+  float maxAnisotropy_ = 1.0f;
   std::map<std::pair<int, bool>, std::unique_ptr<Texture>> textures_;
 };
 

@@ -69,6 +69,10 @@ struct PreparedDraw {
 
 }  // namespace
 
+const char* toString(FogFrequency frequency) {
+  return frequency == FogFrequency::PerVertex ? "vertex" : "pixel";
+}
+
 const char* toString(ShadingMode mode) {
   switch (mode) {
     case ShadingMode::Auto: return "auto";
@@ -118,6 +122,16 @@ SceneRenderStats SceneRenderer::render(const RenderOptions& options, ColorTarget
                                          std::to_string(depth.width()) + "x" +
                                          std::to_string(depth.height()));
   }
+  if (options.fogTable) {
+    if (!options.fog) {
+      throw Error(ErrorCode::InvalidArgument, "renderScene: RenderOptions::fogTable is set but fog is not");
+    }
+    options.fogTable->validate();
+  }
+  if (!(options.maxAnisotropy >= 1.0f && options.maxAnisotropy <= 16.0f)) {
+    throw Error(ErrorCode::InvalidArgument,
+                "renderScene: maxAnisotropy " + std::to_string(options.maxAnisotropy) + " is not in [1, 16]");
+  }
   const Scene& scene = impl_->scene;
   SceneRenderStats stats;
   stats.shading = resolveShading(scene, options.shading);
@@ -143,7 +157,10 @@ SceneRenderStats SceneRenderer::render(const RenderOptions& options, ColorTarget
     frame.fogEnabled = true;
     frame.fog = *options.fog;
     frame.fog.color = displayToLinear(options.fog->color);
+    frame.fogPerVertex = options.fogFrequency == FogFrequency::PerVertex;
+    if (options.fogTable) frame.fogTable = &*options.fogTable;
   }
+  impl_->textures.setMaxAnisotropy(options.maxAnisotropy);
   render::setLights(frame, scene, world, options, view, pbr, stats);
 
   // Opaque and MASK objects in traversal order; BLEND ones back to front afterwards.
@@ -194,7 +211,9 @@ SceneRenderStats SceneRenderer::render(const RenderOptions& options, ColorTarget
 
     Program program = Program::Classic;
     if (pbr) program = Program::Pbr;
-    if (stats.shading == ShadingMode::Gouraud && gpu.hasNormals) program = Program::Gouraud;
+    // A light-mapped surface has no lighting to do per vertex: its light is a texture, per pixel.
+    if (stats.shading == ShadingMode::Gouraud && gpu.hasNormals && !u.lightMap.texture)
+      program = Program::Gouraud;
 
     PipelineState state;
     state.topology = gpu.topology;

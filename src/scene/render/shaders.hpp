@@ -1,12 +1,13 @@
 // The scene renderer's shaders and their uniforms. Every pixel path uses the deterministic lane
 // functions (shading/*.hpp, tessera::pow / exp2), so an image is the same bits at every lane width.
 //
-// Varyings of SceneVs (PBR and the classic per-pixel modes), 18 floats:
+// Varyings of SceneVs (PBR and the classic per-pixel modes), 19 floats:
 //   0-2 world position, 3-5 world normal, 6-9 world tangent (xyz, w = handedness), 10-11 uv0,
-//   12-13 uv1, 14-17 vertex colour.
-// Varyings of GouraudVs, 20 floats:
+//   12-13 uv1, 14-17 vertex colour, 18 the per-vertex fog factor (1 unless fog is per vertex).
+// Varyings of GouraudVs, 21 floats:
 //   0-2 world position, 3-4 uv0, 5-6 uv1, 7 alpha, 8-10 / 11-13 front primary / secondary colour,
-//   14-16 / 17-19 back primary / secondary (two-sided lighting of double-sided materials).
+//   14-16 / 17-19 back primary / secondary (two-sided lighting of double-sided materials), 20 the
+//   per-vertex fog factor.
 #pragma once
 
 #include <tessera/math/mat.hpp>
@@ -50,7 +51,9 @@ struct FrameUniforms {
   float exposure = 1.0f;
   ToneMap toneMap = ToneMap::Clamp;
   bool fogEnabled = false;
-  shading::Fog fog;  // colour linear
+  bool fogPerVertex = false;                    // the factor from the vertex shader's varying, else per pixel
+  shading::Fog fog;                             // colour linear
+  const shading::FogTable* fogTable = nullptr;  // null: fog's law
 };
 
 // What one draw (an object) uses.
@@ -77,6 +80,10 @@ struct DrawUniforms {
   // its emissive colour when the scene came from glTF.
   shading::Material classic;
   TextureSlot diffuse, opacity;
+
+  // Material::lightMapTexture: when set, the surface's whole light (both models).
+  TextureSlot lightMap;
+  Vec3f lightMapFactor{1.0f, 1.0f, 1.0f};
 };
 
 template <class F> Vec3<F> splat3(const Vec3f& v) { return {F(v.x), F(v.y), F(v.z)}; }
@@ -90,16 +97,37 @@ Vec4<F> sampleSlot(const TextureSlot& slot, const Vec2<F>& uv0, const Vec2<F>& u
   return sample(*slot.texture, slot.sampler, uv, in);
 }
 
-// Exposure, tone map, fog (per pixel, on the display-linear colour), then the sRGB encoding.
-template <class F> Vec3<F> toDisplay(const FrameUniforms& fr, Vec3<F> c, const Vec3<F>& P) {
+// The fog factor at world position P: the table's or fog's law, at fog.distance's distance.
+template <class F> F fogFactorAt(const FrameUniforms& fr, const Vec3<F>& P) {
+  const F d = shading::fogDistance((fr.view * Vec4<F>(P, F(1.0f))).xyz(), fr.fog.distance);
+  return fr.fogTable ? shading::fogFactor(*fr.fogTable, d) : shading::fogFactor(fr.fog, d);
+}
+
+// The fog varying a vertex shader writes: the factor when fog is per vertex, else 1 (unused).
+template <class F> F vertexFog(const FrameUniforms& fr, const Vec3<F>& P) {
+  return fr.fogEnabled && fr.fogPerVertex ? fogFactorAt(fr, P) : F(1.0f);
+}
+
+// Exposure, tone map, fog (on the display-linear colour: per pixel at P, or the interpolated
+// per-vertex factor `vertexFogFactor`), then the sRGB encoding.
+template <class F>
+Vec3<F> toDisplay(const FrameUniforms& fr, Vec3<F> c, const Vec3<F>& P, F vertexFogFactor) {
   c = shading::applyExposure(c, fr.exposure);
   if (fr.toneMap == ToneMap::Reinhard) c = shading::toneMapReinhard(c);
   if (fr.toneMap == ToneMap::Aces) c = shading::toneMapAces(c);
   if (fr.fogEnabled) {
-    const Vec3<F> eyePos = (fr.view * Vec4<F>(P, F(1.0f))).xyz();
-    c = shading::applyFog(c, fr.fog.color, shading::fogFactor(fr.fog, eyePos));
+    // Interpolation keeps a per-vertex factor within its vertices' [0, 1] range but for rounding.
+    const F f = fr.fogPerVertex ? simd::clamp(vertexFogFactor, F(0.0f), F(1.0f)) : fogFactorAt(fr, P);
+    c = shading::applyFog(c, fr.fog.color, f);
   }
   return shading::linearToSrgb(c);
+}
+
+// A light-mapped surface's colour: its diffuse colour lit by the baked map alone (Material::lightMap*).
+template <class F>
+Vec3<F> bakedLight(const DrawUniforms& d, const Vec3<F>& diffuse, const Vec2<F>& uv0, const Vec2<F>& uv1,
+                   const FragmentInput<F>& in) {
+  return diffuse * sampleSlot(d.lightMap, uv0, uv1, in).xyz() * splat3<F>(d.lightMapFactor);
 }
 
 template <class F> Vec3<F> viewVector(const FrameUniforms& fr, const Vec3<F>& P) {
@@ -120,7 +148,7 @@ template <class F> Vec3<F> frontNormal(const DrawUniforms& d, const FragmentInpu
 // ---- vertex shaders -----------------------------------------------------------------------------------
 
 struct SceneVs {
-  static constexpr int kVaryingCount = 18;
+  static constexpr int kVaryingCount = 19;
   const FrameUniforms* frame;
   const DrawUniforms* draw;
 
@@ -140,13 +168,14 @@ struct SceneVs {
       out.varyings[size_t(12 + i)] = in.attributes[kUv1Location][i];
     }
     for (int i = 0; i < 4; ++i) out.varyings[size_t(14 + i)] = in.attributes[kColorLocation][i];
+    out.varyings[18] = vertexFog(*frame, world.xyz());
   }
 };
 
 // Per-vertex fixed-function lighting: GL's primary (emissive + ambient + diffuse) and secondary
 // (specular) colours, for both sides when the material is double-sided.
 struct GouraudVs {
-  static constexpr int kVaryingCount = 20;
+  static constexpr int kVaryingCount = 21;
   const FrameUniforms* frame;
   const DrawUniforms* draw;
 
@@ -162,6 +191,7 @@ struct GouraudVs {
       out.varyings[size_t(5 + i)] = in.attributes[kUv1Location][i];
     }
     out.varyings[7] = vc.w * F(d.classic.alpha);
+    out.varyings[20] = vertexFog(*frame, P);
     const Vec3<F> N = normalize(d.normalMatrix * in.attributes[kNormalLocation].xyz());
     const Vec3<F> V = viewVector(*frame, P);
     const Vec3<F> colour = vc.xyz();
@@ -202,7 +232,9 @@ template <bool kDiscard> struct PbrFs {
     if constexpr (kDiscard) out.discard(base.w < F(d.alphaCutoff));
 
     Vec3<F> colour = base.xyz();
-    if (!d.unlit) {
+    if (d.lightMap.texture) {
+      colour = bakedLight(d, base.xyz(), uv0, uv1, in);
+    } else if (!d.unlit) {
       F metallic(d.metallic), roughness(d.roughness);
       if (d.metallicRoughness.texture) {
         const Vec4<F> mr = sampleSlot(d.metallicRoughness, uv0, uv1, in);
@@ -237,7 +269,7 @@ template <bool kDiscard> struct PbrFs {
     Vec3<F> emissive = splat3<F>(d.emissiveFactor);
     if (d.emissive.texture) emissive = emissive * sampleSlot(d.emissive, uv0, uv1, in).xyz();
     colour = shading::applyEmissive(colour, emissive);
-    out.colors[0] = Vec4<F>(toDisplay(fr, colour, P), d.blend ? base.w : F(1.0f));
+    out.colors[0] = Vec4<F>(toDisplay(fr, colour, P, in.varyings[18]), d.blend ? base.w : F(1.0f));
   }
 };
 
@@ -281,12 +313,14 @@ template <bool kDiscard> struct ClassicFs {
     m.diffuse = m.diffuse * vc.xyz() * s.texture;
     m.emissive = s.emissive;
     Vec3<F> colour = m.diffuse + m.emissive;
-    if (!d.unlit) {
+    if (d.lightMap.texture) {
+      colour = bakedLight(d, m.diffuse, uv0, uv1, in) + m.emissive;
+    } else if (!d.unlit) {
       Vec3<F> N = frontNormal(d, in, P);
       if (!in.frontFacing) N = -N;
       colour = shading::shadeFixedFunction(m, fr.classic, Vec3f{0.0f, 0.0f, 0.0f}, P, N, viewVector(fr, P));
     }
-    out.colors[0] = Vec4<F>(toDisplay(fr, colour, P), d.blend ? s.alpha : F(1.0f));
+    out.colors[0] = Vec4<F>(toDisplay(fr, colour, P, in.varyings[18]), d.blend ? s.alpha : F(1.0f));
   }
 };
 
@@ -308,7 +342,7 @@ template <bool kDiscard> struct GouraudFs {
                   secondary = shading::loadVec3(in.varyings, k + 3);
     // The vertex shader added the untextured emissive colour; swap in the textured one.
     const Vec3<F> colour = (primary - splat3<F>(d.classic.emissive)) * s.texture + s.emissive + secondary;
-    out.colors[0] = Vec4<F>(toDisplay(*frame, colour, P), d.blend ? s.alpha : F(1.0f));
+    out.colors[0] = Vec4<F>(toDisplay(*frame, colour, P, in.varyings[20]), d.blend ? s.alpha : F(1.0f));
   }
 };
 

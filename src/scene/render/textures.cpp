@@ -11,6 +11,7 @@ TextureSlot TextureCache::slot(const TextureRef& ref, bool srgb) {
   if (!tex) tex = std::make_unique<Texture>(makeTexture(scene_.images[size_t(st.image)], srgb));
   s.texture = tex.get();
   s.sampler = st.sampler.toSampler();
+  if (s.sampler.mipFilter != MipFilter::None) s.sampler.maxAnisotropy = maxAnisotropy_;
   s.texCoord = ref.texCoord;
   if (ref.transform) {
     s.transformed = true;
@@ -31,6 +32,8 @@ void setMaterial(DrawUniforms& d, const Material& m, TextureCache& textures, sha
   d.normal = textures.slot(m.normalTexture, false);
   d.occlusion = textures.slot(m.occlusionTexture, false);
   d.emissive = textures.slot(m.emissiveTexture, true);
+  d.lightMap = textures.slot(m.lightMapTexture, false);
+  d.lightMapFactor = m.lightMapFactor;
   d.doubleSided = m.doubleSided;
   d.alphaCutoff = m.alphaCutoff;
   d.blend = m.alphaMode == AlphaMode::Blend;

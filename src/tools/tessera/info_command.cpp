@@ -83,6 +83,7 @@ int runInfo(const std::string& path) {
                 m.baseColorFactor.w, textureText(m.baseColorTexture).c_str(), m.metallicFactor,
                 m.roughnessFactor, toString(m.alphaMode), m.doubleSided ? ", double-sided" : "");
     if (m.normalTexture.valid()) std::printf(", normal map %s", textureText(m.normalTexture).c_str());
+    if (m.lightMapTexture.valid()) std::printf(", light map %s", textureText(m.lightMapTexture).c_str());
     std::printf("\n");
   }
 
