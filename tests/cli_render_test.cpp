@@ -5,7 +5,9 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <initializer_list>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -154,6 +156,53 @@ TEST_F(CliRenderTest, BadSceneOptionsExitTwoNamingTheValueAndWriteNothing) {
     EXPECT_TRUE(contains(r.output, "invalid --")) << args << ": " << r.output;
     EXPECT_TRUE(folderIsEmpty()) << args << " wrote a file";
   }
+}
+
+// Table fog and per-vertex fog: each bad value exits 2 with a message naming the option and the value.
+TEST_F(CliRenderTest, BadFogTablesAndFrequenciesExitTwoNamingOptionAndValue) {
+  const std::string scene = quote(sceneData("scenes/features.gltf"));
+  for (const auto& [args, message] : std::initializer_list<std::pair<std::string, std::string>>{
+           {"--fog=table:0:10:", "invalid --fog 'table:0:10:'"},
+           {"--fog=table:0:10:1", "invalid --fog 'table:0:10:1'"},
+           {"--fog=table:0:10:1,1.5", "invalid --fog 'table:0:10:1,1.5'"},
+           {"--fog=table:10:0:1,0", "invalid --fog 'table:10:0:1,0'"},
+           {"--fog=table:0:10:1,x:range", "invalid --fog 'table:0:10:1,x:range'"},
+           {"--fog=table:0:10", "invalid --fog 'table:0:10'"},
+           {"--fog=exp:0.1 --fog-frequency=sometimes",
+            "invalid --fog-frequency 'sometimes': expected pixel or vertex"},
+           {"--fog-frequency=vertex", "invalid --fog-frequency 'vertex': expected --fog as well"},
+       }) {
+    const RunResult r = run(dir_, "render " + scene + " -o out.png --size 16x16 " + args);
+    EXPECT_EQ(r.exitCode, 2) << args << ": " << r.output;
+    EXPECT_TRUE(contains(r.output, message)) << args << ": " << r.output;
+    EXPECT_TRUE(folderIsEmpty()) << args << " wrote a file";
+  }
+  std::string many = "--fog=table:0:10:1";
+  for (int i = 0; i < 256; ++i) many += ",0";  // 257 entries
+  EXPECT_EQ(run(dir_, "render " + scene + " -o out.png --size 16x16 " + many).exitCode, 2);
+  EXPECT_TRUE(folderIsEmpty());
+}
+
+// The demo takes the same options as a file: its fog is replaced by --fog (a red table fog per vertex
+// here), its camera is the scene's camera 0 and there is no camera 1.
+TEST_F(CliRenderTest, DemoTakesTheSceneOptions) {
+  ASSERT_EQ(run(dir_, "render -o plain.png --size 64x36").exitCode, 0);
+  const RunResult r = run(dir_,
+                          "render -o red.png --size 64x36 --fog table:0:4:1,0.5,0:range --fog-color ff0000 "
+                          "--fog-frequency vertex --stats");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "demo scene")) << r.output;
+  EXPECT_TRUE(contains(r.output, "objects_drawn 15")) << r.output;
+  const Image8 plain = readPng(path("plain.png")), red = readPng(path("red.png"));
+  // The floor below the horizon on the right is far beyond 4 m: all fog, pure red.
+  const size_t middle = (size_t(13) * 64 + 60) * 4;
+  EXPECT_EQ(red.rgba[middle], 255);
+  EXPECT_EQ(red.rgba[middle + 1], 0);
+  EXPECT_NE(plain.rgba[middle + 1], 0);
+  const RunResult noCamera = run(dir_, "render -o c.png --size 16x16 --camera 1");
+  EXPECT_EQ(noCamera.exitCode, 2) << noCamera.output;
+  EXPECT_TRUE(contains(noCamera.output, "invalid --camera 1: the demo scene has 1 camera(s)"))
+      << noCamera.output;
 }
 
 TEST_F(CliRenderTest, MissingOrBrokenSceneFilesExitTwoNamingTheFile) {

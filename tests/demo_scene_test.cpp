@@ -1,6 +1,7 @@
-// The demo meshes (closed, outward counter-clockwise, unit normals) and the demo scene: deterministic,
-// and each feature it shows (depth test, blending with depth writes off, near-plane clipping, the sky,
-// the mip-mapped floor texture, the light-mapped wall) visible at known pixels, so that a pipeline regression
+// The demo meshes (closed, outward counter-clockwise, unit normals) and the demo scene, a scene::Scene
+// drawn by the scene renderer: deterministic, and each feature it shows (depth test, blending with depth
+// writes off, the floor reaching the image's bottom edge through near-plane clipping, the background,
+// the mip-mapped floor texture, the light-mapped wall) visible at known pixels, so that a regression
 // changes a checked value.
 #include "demo/demo_scene.hpp"
 
@@ -16,7 +17,8 @@
 #include <tessera/core/error.hpp>
 #include <tessera/math/vec.hpp>
 #include <tessera/pipeline/resources.hpp>
-#include <tessera/pipeline/stats.hpp>
+#include <tessera/scene/render.hpp>
+#include <tessera/scene/scene.hpp>
 
 #include "demo/meshes.hpp"
 
@@ -103,13 +105,17 @@ constexpr int kHeight = 180;
 struct Rendered {
   ColorTarget color{kWidth, kHeight};
   DepthStencilTarget depth{kWidth, kHeight};
-  PipelineStats stats;
+  scene::SceneRenderStats stats;
 
-  explicit Rendered(const DemoSceneParts& parts = {}) { renderDemoScene(color, depth, parts, &stats); }
+  explicit Rendered(const DemoSceneParts& parts = {}) { stats = renderDemoScene(color, depth, parts); }
 
   std::array<int, 4> rgba(Vec2i p) const {
     const auto* px = reinterpret_cast<const uint8_t*>(color.pixel(p.x, p.y));
     return {px[0], px[1], px[2], px[3]};
+  }
+  double luma(Vec2i p) const {
+    const auto c = rgba(p);
+    return 0.3 * c[0] + 0.59 * c[1] + 0.11 * c[2];
   }
 };
 
@@ -128,7 +134,7 @@ class DemoSceneTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     full_ = new Rendered();
-    opaqueOnly_ = new Rendered(DemoSceneParts{true, true, false});
+    opaqueOnly_ = new Rendered(DemoSceneParts{.translucent = false});
   }
   static void TearDownTestSuite() {
     delete full_;
@@ -140,6 +146,26 @@ class DemoSceneTest : public ::testing::Test {
 };
 Rendered* DemoSceneTest::full_ = nullptr;
 Rendered* DemoSceneTest::opaqueOnly_ = nullptr;
+
+TEST(DemoScene, IsAValidSceneWithACameraLightsAndTextures) {
+  const scene::Scene s = makeDemoScene();
+  EXPECT_NO_THROW(scene::validate(s));
+  ASSERT_EQ(s.cameras.size(), 1u);
+  EXPECT_EQ(demoRenderOptions().camera, 0);
+  EXPECT_EQ(s.lights.size(), 2u);
+  EXPECT_EQ(s.textures.size(), 3u);
+  int lightMapped = 0, blended = 0;
+  for (const scene::Material& m : s.materials) {
+    if (m.lightMapTexture.valid()) {
+      ++lightMapped;
+      EXPECT_EQ(m.lightMapTexture.texCoord, 1);
+    }
+    blended += m.alphaMode == scene::AlphaMode::Blend;
+  }
+  EXPECT_EQ(lightMapped, 1);
+  EXPECT_EQ(blended, 3);
+  EXPECT_EQ(makeDemoScene(DemoSceneParts{.translucent = false}).meshes.size(), s.meshes.size() - 3);
+}
 
 TEST_F(DemoSceneTest, RendersTheSameBitsTwice) {
   const Rendered again;
@@ -162,9 +188,13 @@ TEST_F(DemoSceneTest, IsOpaqueAndRichInColour) {
   EXPECT_GT(colours.size(), 2000u);
 }
 
-TEST_F(DemoSceneTest, SkyIsBlueAndHasNoDepth) {
+// Above the horizon nothing is drawn: the background, the fog's colour, with no depth.
+TEST_F(DemoSceneTest, SkyIsTheHazeColourAndHasNoDepth) {
   const auto sky = full_->rgba(probes_.sky);
-  EXPECT_GT(sky[2], sky[0] + 30) << show(sky);
+  const Vec3f haze = demoRenderOptions().background;
+  EXPECT_EQ(demoRenderOptions().fog->color, haze);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(sky[size_t(i)], haze[i] * 255.0f, 0.5f) << show(sky);
+  EXPECT_GT(sky[2], sky[0] + 20) << show(sky);
   EXPECT_EQ(full_->depth.depth(probes_.sky.x, probes_.sky.y), 1.0f);
 }
 
@@ -183,8 +213,10 @@ TEST_F(DemoSceneTest, DepthTestKeepsTheNearerSphereInFront) {
 }
 
 // The glass sphere blends over what is behind it: it changes the pixel, lets the background's colour
-// through (red behind it in one place, the slab in another), and writes no depth.
+// through (red behind it in one place, the floor in another), and writes no depth.
 TEST_F(DemoSceneTest, TranslucentGlassBlendsWithoutWritingDepth) {
+  EXPECT_EQ(full_->stats.blendDrawn, 3u);
+  EXPECT_EQ(opaqueOnly_->stats.blendDrawn, 0u);
   for (const Vec2i p : {probes_.glassOverOpaque, probes_.glassOverFloor}) {
     const auto with = full_->rgba(p), without = opaqueOnly_->rgba(p);
     EXPECT_GT(distance(with, without), 8)
@@ -196,19 +228,22 @@ TEST_F(DemoSceneTest, TranslucentGlassBlendsWithoutWritingDepth) {
       << "red does not show through the glass: " << show(overRed) << " vs " << show(overFloor);
 }
 
-// The near plane cuts the slab: below the cut the slab's inside (back faces) shows as a dark red
-// cross-section; if clipping dropped or mangled the slab there, the sky or garbage would show.
-TEST_F(DemoSceneTest, NearPlaneCutsTheSlabOpen) {
-  const Vec2i cut = probes_.nearCut;
-  for (int dx = 0; dx < 12; ++dx) {
-    const auto c = full_->rgba({cut.x + dx, cut.y});
-    EXPECT_GT(c[0], c[2] + 25) << "not the cross-section at " << cut.x + dx << ", " << cut.y << ": "
-                               << show(c);
-    EXPECT_LT(full_->depth.depth(cut.x + dx, cut.y), 1.0f);
+// The floor reaches the bottom edge of the image: every pixel of the bottom rows is the grey floor,
+// receding upwards (depth grows row by row), lit, with the tiles' texture. The floor extends behind the
+// camera, so the near plane clips it. (The old demo's camera had a 1.7 m near plane that cut the floor
+// open there, leaving a red hatched band across the bottom ~10% of the image.)
+TEST_F(DemoSceneTest, FloorReachesTheBottomEdge) {
+  for (int y = kHeight - 8; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      const auto c = full_->rgba({x, y});
+      ASSERT_LT(std::abs(c[0] - c[2]), 30) << "not the grey floor at " << x << ", " << y << ": " << show(c);
+      ASSERT_GT(c[1], 40) << "unlit at " << x << ", " << y << ": " << show(c);
+      ASSERT_LT(full_->depth.depth(x, y), full_->depth.depth(x, y - 1)) << x << ", " << y;
+    }
   }
   const auto floor = full_->rgba(probes_.floor);
-  EXPECT_LT(std::abs(floor[0] - floor[2]), 60) << "the slab's top should be grey: " << show(floor);
-  EXPECT_GT(full_->stats.primitivesClipped, 0u);
+  EXPECT_LT(std::abs(floor[0] - floor[2]), 60) << "the floor should be grey: " << show(floor);
+  EXPECT_GT(full_->stats.pipeline.primitivesClipped, 0u);
 }
 
 // Variance of the pixels' luminance (0.3 R + 0.59 G + 0.11 B, display bytes) over [min, max).
@@ -217,8 +252,7 @@ double lumaVariance(const Rendered& r, Vec2i min, Vec2i max) {
   int n = 0;
   for (int y = min.y; y < max.y; ++y) {
     for (int x = min.x; x < max.x; ++x) {
-      const auto c = r.rgba({x, y});
-      const double l = 0.3 * c[0] + 0.59 * c[1] + 0.11 * c[2];
+      const double l = r.luma({x, y});
       sum += l;
       sum2 += l * l;
       ++n;
@@ -230,11 +264,11 @@ double lumaVariance(const Rendered& r, Vec2i min, Vec2i max) {
 }
 
 // The floor is a mip-mapped tile texture sampled trilinearly with anisotropy: far away, where many
-// texels fall in a pixel, it is smooth, while the same band sampled from level 0 alone aliases into
-// noise; close by, the tiles' detail shows.
+// texels fall in a pixel, it is smooth, while the same band sampled from level 0 alone (the glTF
+// minification filter LINEAR) aliases into noise; close by, the tiles' detail shows.
 TEST_F(DemoSceneTest, DistantFloorIsFilteredNotAliased) {
   ASSERT_LT(probes_.farFloorMin.y + 2, probes_.farFloorMax.y);
-  const Rendered unfiltered(DemoSceneParts{true, true, false, false});
+  const Rendered unfiltered(DemoSceneParts{.translucent = false, .mipmaps = false});
   const double far = lumaVariance(*opaqueOnly_, probes_.farFloorMin, probes_.farFloorMax);
   const double farAliased = lumaVariance(unfiltered, probes_.farFloorMin, probes_.farFloorMax);
   const double near = lumaVariance(*opaqueOnly_, probes_.nearFloorMin, probes_.nearFloorMax);
@@ -244,21 +278,22 @@ TEST_F(DemoSceneTest, DistantFloorIsFilteredNotAliased) {
   EXPECT_GT(near, 40.0) << "the near floor shows no texture";
 }
 
-// The brick wall's diffuse light is its baked light map (combine::modulate2x): the lamp's spot is much
-// brighter than the shadowed end, though both are the same bricks under the same (unused) sun.
+// The brick wall's light is its baked light map (TEXCOORD_1, factor 2): the lamp's spot is much
+// brighter than the shadowed end; without the light map the same bricks are lit by the scene's lights
+// alone and the two places look alike.
 TEST_F(DemoSceneTest, LightMappedWallShowsItsLightMap) {
-  const auto luma = [&](Vec2i p) {
+  const auto luma3x3 = [](const Rendered& r, Vec2i p) {
     double sum = 0.0;
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        const auto c = full_->rgba({p.x + dx, p.y + dy});
-        sum += 0.3 * c[0] + 0.59 * c[1] + 0.11 * c[2];
-      }
-    }
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) sum += r.luma({p.x + dx, p.y + dy});
     return sum / 9.0;
   };
-  const double bright = luma(probes_.lightMapBright), dark = luma(probes_.lightMapDark);
+  const double bright = luma3x3(*full_, probes_.lightMapBright), dark = luma3x3(*full_, probes_.lightMapDark);
   EXPECT_GT(bright, dark + 50.0) << "spot " << bright << ", shadow " << dark;
+  const Rendered unmapped(DemoSceneParts{.translucent = false, .lightMap = false});
+  const double plainBright = luma3x3(unmapped, probes_.lightMapBright),
+               plainDark = luma3x3(unmapped, probes_.lightMapDark);
+  EXPECT_LT(std::abs(plainBright - plainDark), 25.0) << "spot " << plainBright << ", shadow " << plainDark;
   // On the wall, in front of the sky: depth was written at both.
   EXPECT_LT(full_->depth.depth(probes_.lightMapBright.x, probes_.lightMapBright.y), 1.0f);
   EXPECT_LT(full_->depth.depth(probes_.lightMapDark.x, probes_.lightMapDark.y), 1.0f);
@@ -268,10 +303,14 @@ TEST_F(DemoSceneTest, LightMappedWallShowsItsLightMap) {
 }
 
 TEST_F(DemoSceneTest, ReportsStatistics) {
-  EXPECT_GT(full_->stats.verticesShaded, 1000u);
-  EXPECT_GT(full_->stats.fragmentsShaded, uint64_t(kWidth) * kHeight);  // the sky alone covers every pixel
-  EXPECT_GT(full_->stats.depthFailed, 0u);
-  EXPECT_GT(full_->stats.primitivesCulledFace, 0u);
+  const scene::SceneRenderStats& s = full_->stats;
+  EXPECT_EQ(s.shading, scene::ShadingMode::Pbr);
+  EXPECT_EQ(s.objectsVisited, makeDemoScene().meshes.size());
+  EXPECT_EQ(s.objectsDrawn, s.objectsVisited);
+  EXPECT_GT(s.pipeline.verticesShaded, 1000u);
+  EXPECT_GT(s.pipeline.fragmentsShaded, uint64_t(kWidth) * kHeight / 2);  // the floor covers half
+  EXPECT_GT(s.pipeline.depthFailed, 0u);
+  EXPECT_GT(s.pipeline.primitivesCulledFace, 0u);
 }
 
 TEST(DemoScene, RejectsMismatchedTargets) {

@@ -131,8 +131,7 @@ TEST(Threading, DemoSceneIsBitIdenticalWithTheThreadCountFromTheEnvironment) {
     setenv("TESSERA_THREADS", threads, 1);
     ColorTarget color(320, 180);
     DepthStencilTarget depth(320, 180);
-    PipelineStats stats;
-    demo::renderDemoScene(color, depth, &stats);
+    const scene::SceneRenderStats stats = demo::renderDemoScene(color, depth);
     unsetenv("TESSERA_THREADS");
     return std::make_pair(color.toRGBA8(), stats.toString());
   };

@@ -84,7 +84,7 @@ bool parseVec3(const std::string& text, Vec3f& v) {
   return true;
 }
 
-bool parseFog(const std::string& text, shading::Fog& fog) {
+bool parseFog(const std::string& text, shading::Fog& fog, std::optional<shading::FogTable>& table) {
   std::vector<std::string> parts = split(text, ':');
   shading::Fog f = fog;
   f.distance = shading::FogDistance::EyeZ;
@@ -92,7 +92,8 @@ bool parseFog(const std::string& text, shading::Fog& fog) {
     f.distance = shading::FogDistance::Range;
     parts.pop_back();
   }
-  if (parts[0] == "linear" && parts.size() == 3) {
+  std::optional<shading::FogTable> t;
+  if ((parts[0] == "linear" && parts.size() == 3) || (parts[0] == "table" && parts.size() == 4)) {
     f.mode = shading::FogMode::Linear;
     if (!parseFloat(parts[1], f.start) || !parseFloat(parts[2], f.end)) return false;
     if (!(f.start >= 0.0f && f.start < f.end)) return false;
@@ -102,8 +103,28 @@ bool parseFog(const std::string& text, shading::Fog& fog) {
   } else {
     return false;
   }
+  if (parts[0] == "table") {
+    const std::vector<std::string> entries = split(parts[3], ',');
+    if (entries.size() < 2 || entries.size() > size_t(shading::kMaxFogTableSize)) return false;
+    std::vector<float> factors(entries.size());
+    for (size_t i = 0; i < entries.size(); ++i) {
+      if (!parseFloat(entries[i], factors[i]) || !(factors[i] >= 0.0f && factors[i] <= 1.0f)) return false;
+    }
+    t = shading::FogTable::fromEntries(factors, f.start, f.end);
+  }
   fog = f;
+  table = t;
   return true;
+}
+
+bool parseFogFrequency(const std::string& text, scene::FogFrequency& frequency) {
+  for (scene::FogFrequency f : {scene::FogFrequency::PerPixel, scene::FogFrequency::PerVertex}) {
+    if (text == scene::toString(f)) {
+      frequency = f;
+      return true;
+    }
+  }
+  return false;
 }
 
 bool parseShading(const std::string& text, scene::ShadingMode& mode) {

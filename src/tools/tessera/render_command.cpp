@@ -3,8 +3,12 @@
 //
 //   tessera render [scene] [-o/--output PATH] [--size WxH] [--camera N] [--eye X,Y,Z --target X,Y,Z]
 //                  [--ortho] [--shading flat|gouraud|phong|pbr] [--fog MODE[:range]] [--fog-color C]
-//                  [--background C] [--exposure E] [--tonemap clamp|reinhard|aces] [--no-cull]
-//                  [--threads N] [--stats]
+//                  [--fog-frequency pixel|vertex] [--background C] [--exposure E]
+//                  [--tonemap clamp|reinhard|aces] [--no-cull] [--threads N] [--stats]
+//
+// The demo is a scene built in code (demo/demo_scene.hpp), drawn by the same scene renderer as a file:
+// its own options (camera 0, fog, background, ambient, anisotropy) are the defaults the command-line
+// options override.
 //
 // Exit codes: 0 written; 2 bad arguments, a scene file that cannot be loaded, or an error while
 // rendering or writing. Every option value is checked before the scene is loaded, and nothing is
@@ -13,6 +17,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <tessera/core/error.hpp>
@@ -21,7 +26,6 @@
 #include <tessera/image/png.hpp>
 #include <tessera/pipeline/renderer.hpp>
 #include <tessera/pipeline/resources.hpp>
-#include <tessera/pipeline/stats.hpp>
 #include <tessera/scene/load.hpp>
 #include <tessera/scene/render.hpp>
 
@@ -40,7 +44,7 @@ struct RenderCommandOptions {
   std::string eye, target;
   bool ortho = false;
   std::string shading = "auto";
-  std::string fog, fogColour = "0.7,0.75,0.8", background;
+  std::string fog, fogColour = "0.7,0.75,0.8", fogFrequency, background;
   float exposure = 1.0f;
   std::string toneMap = "clamp";
   bool noCull = false;
@@ -65,7 +69,8 @@ Image8 toImage(const ColorTarget& color) {
   return image;
 }
 
-// Every option value into scene::RenderOptions; false (with the message printed) on a bad one.
+// Every option given into scene::RenderOptions (which holds the scene's defaults: the demo's, or
+// RenderOptions{} for a file); false (with the message printed) on a bad one.
 bool toRenderOptions(const RenderCommandOptions& o, scene::RenderOptions& r, int& code) {
   const auto bad = [&code](const std::string& option, const std::string& value, const std::string& expected) {
     code = fail("invalid " + option + " '" + value + "': expected " + expected);
@@ -77,13 +82,22 @@ bool toRenderOptions(const RenderCommandOptions& o, scene::RenderOptions& r, int
     return bad("--background", o.background, "R,G,B with each in [0, 1], or hex RRGGBB");
   if (!o.fog.empty()) {
     shading::Fog fog;
-    if (!parseFog(o.fog, fog))
+    std::optional<shading::FogTable> table;
+    if (!parseFog(o.fog, fog, table))
       return bad("--fog", o.fog,
-                 "linear:START:END (0 <= START < END), exp:DENSITY or exp2:DENSITY (> 0), "
-                 "optionally followed by :range");
+                 "linear:START:END (0 <= START < END), exp:DENSITY or exp2:DENSITY (> 0), or "
+                 "table:START:END:F0,F1,... (2 to " +
+                     std::to_string(shading::kMaxFogTableSize) +
+                     " factors in [0, 1]), optionally followed by :range");
     if (!parseColour(o.fogColour, fog.color))
       return bad("--fog-color", o.fogColour, "R,G,B with each in [0, 1], or hex RRGGBB");
     r.fog = fog;
+    r.fogTable = table;
+  }
+  if (!o.fogFrequency.empty()) {
+    if (!parseFogFrequency(o.fogFrequency, r.fogFrequency))
+      return bad("--fog-frequency", o.fogFrequency, "pixel or vertex");
+    if (!r.fog) return bad("--fog-frequency", o.fogFrequency, "--fog as well (this scene has no fog)");
   }
   if (!(o.exposure > 0.0f)) return bad("--exposure", std::to_string(o.exposure), "a number > 0");
   r.exposure = o.exposure;
@@ -106,18 +120,18 @@ bool toRenderOptions(const RenderCommandOptions& o, scene::RenderOptions& r, int
     r.lookAt = c;
   }
   r.orthographic = o.ortho;
-  r.camera = o.camera;
+  // --camera wins over --eye / --target, which win over the scene's default camera.
+  if (o.camera >= 0 || r.lookAt) r.camera = o.camera;
   r.frustumCulling = !o.noCull;
   return true;
 }
 
-int renderSceneFile(const RenderCommandOptions& o, const scene::RenderOptions& options, int width,
-                    int height) {
-  const auto loadStart = std::chrono::steady_clock::now();
-  const scene::Scene scene = scene::loadScene(o.scene);
-  const double loadSeconds = secondsSince(loadStart);
-  if (o.camera >= 0 && size_t(o.camera) >= scene.cameras.size()) {
-    return fail("invalid --camera " + std::to_string(o.camera) + ": " + o.scene + " has " +
+// Renders `scene` (loaded from o.scene, or the demo when o.scene is empty) and writes the PNG.
+int renderLoaded(const RenderCommandOptions& o, const scene::Scene& scene,
+                 const scene::RenderOptions& options, int width, int height, double loadSeconds) {
+  const std::string label = o.scene.empty() ? "the demo scene" : o.scene;
+  if (options.camera >= 0 && size_t(options.camera) >= scene.cameras.size()) {
+    return fail("invalid --camera " + std::to_string(options.camera) + ": " + label + " has " +
                 std::to_string(scene.cameras.size()) + " camera(s)" +
                 (scene.cameras.empty() ? "" : ", numbered 0.." + std::to_string(scene.cameras.size() - 1)));
   }
@@ -129,11 +143,13 @@ int renderSceneFile(const RenderCommandOptions& o, const scene::RenderOptions& o
   const scene::SceneRenderStats stats = sceneRenderer.render(options, color, depth, renderer);
   const double frameSeconds = secondsSince(frameStart);
 
-  const std::string output =
-      o.output.empty() ? std::filesystem::path(o.scene).stem().string() + ".png" : o.output;
+  std::string output = o.output;
+  if (output.empty())
+    output = o.scene.empty() ? "demo.png" : std::filesystem::path(o.scene).stem().string() + ".png";
   writePng(output, toImage(color));
   std::printf("wrote %s (%dx%d, %s, %llu of %llu objects drawn)\n", output.c_str(), width, height,
-              o.scene.c_str(), static_cast<unsigned long long>(stats.objectsDrawn),
+              o.scene.empty() ? "demo scene" : o.scene.c_str(),
+              static_cast<unsigned long long>(stats.objectsDrawn),
               static_cast<unsigned long long>(stats.objectsVisited));
   if (o.stats) {
     std::printf("load_seconds %.4f\nframe_seconds %.4f\nthreads %d\n", loadSeconds, frameSeconds,
@@ -141,7 +157,7 @@ int renderSceneFile(const RenderCommandOptions& o, const scene::RenderOptions& o
     std::printf("%s", stats.toString().c_str());
   }
   for (const std::string& w : scene.warnings)
-    std::fprintf(stderr, "tessera: warning: %s: %s\n", o.scene.c_str(), w.c_str());
+    std::fprintf(stderr, "tessera: warning: %s: %s\n", label.c_str(), w.c_str());
   return 0;
 }
 
@@ -151,23 +167,16 @@ int runRender(const RenderCommandOptions& o) {
     return fail("invalid --size '" + o.size + "': expected WxH with W and H in 1.." +
                 std::to_string(kMaxTargetSize) + ", e.g. 1280x720");
   }
-  scene::RenderOptions options;
+  scene::RenderOptions options = o.scene.empty() ? demo::demoRenderOptions() : scene::RenderOptions{};
   int code = 0;
   if (!toRenderOptions(o, options, code)) return code;
   try {
-    if (!o.scene.empty()) return renderSceneFile(o, options, width, height);
-    ColorTarget color(width, height, ColorFormat::RGBA8_UNorm);
-    DepthStencilTarget depth(width, height, DepthFormat::D32_Float);
-    PipelineStats stats;
-    demo::renderDemoScene(color, depth, &stats);
-    const std::string output = o.output.empty() ? "demo.png" : o.output;
-    writePng(output, toImage(color));
-    std::printf("wrote %s (%dx%d, demo scene)\n", output.c_str(), width, height);
-    if (o.stats) std::printf("%s", stats.toString().c_str());
+    const auto loadStart = std::chrono::steady_clock::now();
+    const scene::Scene scene = o.scene.empty() ? demo::makeDemoScene() : scene::loadScene(o.scene);
+    return renderLoaded(o, scene, options, width, height, secondsSince(loadStart));
   } catch (const Error& e) {
     return fail(e.what());
   }
-  return 0;
 }
 
 }  // namespace
@@ -189,9 +198,13 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   render->add_flag("--ortho", o->ortho, "Orthographic projection for the automatic or look-at camera");
   render->add_option("--shading", o->shading, "flat, gouraud, phong (classic materials) or pbr (glTF BRDF)")
       ->capture_default_str();
-  render->add_option("--fog", o->fog, "Fog: linear:START:END, exp:DENSITY or exp2:DENSITY [:range]");
+  render->add_option(
+      "--fog", o->fog,
+      "Fog: linear:START:END, exp:DENSITY, exp2:DENSITY or table:START:END:F0,F1,... [:range]");
   render->add_option("--fog-color", o->fogColour, "Fog colour R,G,B in [0, 1] or hex RRGGBB")
       ->capture_default_str();
+  render->add_option("--fog-frequency", o->fogFrequency,
+                     "Fog factor per pixel (default) or per vertex, interpolated (needs --fog)");
   render->add_option("--background", o->background, "Background colour R,G,B in [0, 1] or hex RRGGBB");
   render->add_option("--exposure", o->exposure, "Linear exposure factor before the tone map")
       ->capture_default_str();
