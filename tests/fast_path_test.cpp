@@ -5,7 +5,9 @@
 // thread count, on scenes that reach every branch: spans and quad-at-a-time
 // fallbacks (stencil, odd target edges, float targets), discard, depth
 // writes, every depth compare, colour write masks and the W1-W4 workloads.
+#include <optional>
 #include <random>
+#include <span>
 #include <sstream>
 #include <string>
 
@@ -81,6 +83,11 @@ struct SceneOptions {
   bool discard = false;
   uint8_t writeMask = kWriteAll;
   int triangles = 1500;
+  // Indexed draws: indices of this type (nothing: not indexed), a base vertex
+  // past leading unused vertices, and optionally primitive restarts with
+  // incomplete triangles before them.
+  std::optional<IndexType> indexType;
+  bool restart = false;
 };
 
 // Random overlapping triangles, some huge, drawn over a cleared target.
@@ -102,11 +109,34 @@ Frame renderRandom(const SceneOptions& o, const Config& c) {
                           {unit(rng), unit(rng), unit(rng), unit(rng)}});
     }
   }
+  constexpr int kUnusedVertices = 7;
+  std::vector<uint32_t> indices;
+  if (o.indexType) {
+    const uint32_t restartIndex = o.indexType == IndexType::UInt8    ? 0xffu
+                                  : o.indexType == IndexType::UInt16 ? 0xffffu
+                                                                     : 0xffffffffu;
+    for (uint32_t i = 0; i < vertices.size(); ++i) {
+      indices.push_back(i);
+      if (o.restart && i % 21 == 20) indices.insert(indices.end(), {i, i - 1, restartIndex});
+    }
+    vertices.insert(vertices.begin(), kUnusedVertices, Vertex{{9.0f, 9.0f, 9.0f, 1.0f}, {}});
+  }
+  std::vector<std::byte> indexBytes;
+  for (const uint32_t i : indices) {
+    const size_t size = o.indexType == IndexType::UInt8 ? 1 : o.indexType == IndexType::UInt16 ? 2 : 4;
+    const auto* p = reinterpret_cast<const std::byte*>(&i);
+    indexBytes.insert(indexBytes.end(), p, p + size);  // little endian
+  }
+  const Buffer indexBuffer = Buffer::from(indexBytes);
   const Buffer buffer = Buffer::from(vertices);
   VertexInputs inputs;
   inputs.bindings = {VertexBinding{sizeof(Vertex)}};
   inputs.buffers = {&buffer};
   inputs.attributes = {{0, 0, VertexFormat::Float4, 0}, {1, 0, VertexFormat::Float4, 16}};
+  if (o.indexType) {
+    inputs.indexBuffer = &indexBuffer;
+    inputs.indexType = *o.indexType;
+  }
 
   ColorTarget color(o.width, o.height, o.colorFormat);
   DepthStencilTarget ds(o.width, o.height, o.stencil ? DepthFormat::D24_UNorm_S8_UInt : o.depthFormat);
@@ -131,17 +161,22 @@ Frame renderRandom(const SceneOptions& o, const Config& c) {
   Renderer renderer(c.threads);
   renderer.setPath(c.path);
   renderer.setLaneWidth(c.lanes);
+  state.primitiveRestart = o.restart;
   DrawArgs args;
-  args.count = uint32_t(vertices.size());
+  if (o.indexType) {
+    args.indexed = true;
+    args.baseVertex = kUnusedVertices;
+  }
+  const uint32_t total = uint32_t(o.indexType ? indices.size() : vertices.size());
   ColorVs vs;
   ColorFs fs;
   DiscardDepthFs discardFs;
   const ShaderSet shaders = o.discard ? bindShaders(vs, discardFs) : bindShaders(vs, fs);
   // Two draws: the second starts from the first's depth (HiZ bounds are per draw).
-  args.count = uint32_t(vertices.size() / 2 / 3 * 3);
+  args.count = total / 2 / 3 * 3;
   renderer.draw({{&color}, &ds}, state, inputs, shaders, args);
   args.first = args.count;
-  args.count = uint32_t(vertices.size()) - args.first;
+  args.count = total - args.first;
   renderer.draw({{&color}, &ds}, state, inputs, shaders, args);
 
   Frame f;
@@ -167,6 +202,22 @@ void expectAllConfigsMatch(const SceneOptions& o) {
 }
 
 TEST(FastPath, BlendedDepthTestedTrianglesMatchTheReference) { expectAllConfigsMatch({}); }
+
+// The fast path's own index reading (marking the vertices to shade ahead,
+// assembling a triangle list in parallel) for every index type, with a base
+// vertex, a first index, and restarts that leave incomplete triangles.
+TEST(FastPath, IndexedTriangleListsMatchTheReference) {
+  for (const IndexType type : {IndexType::UInt8, IndexType::UInt16, IndexType::UInt32}) {
+    for (const bool restart : {false, true}) {
+      SCOPED_TRACE(std::to_string(int(type)) + (restart ? " with restarts" : ""));
+      SceneOptions o;
+      o.indexType = type;
+      o.restart = restart;
+      if (type == IndexType::UInt8) o.triangles = 70;  // indices up to 210, below the restart index 255
+      expectAllConfigsMatch(o);
+    }
+  }
+}
 
 TEST(FastPath, EveryDepthCompareMatchesTheReference) {
   for (const CompareOp op :

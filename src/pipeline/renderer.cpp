@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <thread>
 #include <unordered_map>
@@ -173,15 +174,17 @@ class DrawContext {
       if (scratch_.batch.size() < size_t(kTriangleBatch)) scratch_.batch.resize(size_t(kTriangleBatch));
     }
     if (fast && pool && pool->threadCount() > 1) vertexPool_ = pool;
+    shadeAhead_ = fast;
   }
 
   void run() {
     for (uint32_t instance = 0; instance < args_.instanceCount; ++instance) {
       beginInstance(args_.firstInstance + instance);
-      if (vertexPool_ && direct_) {
+      if (shadeAhead_ && direct_) {
         // The fast path shades the vertices the primitives will use up front,
-        // in parallel: a first pass of primitive assembly marks them (so that
-        // exactly the vertices the reference path shades are shaded).
+        // 8 lanes wide and in parallel: a first pass of primitive assembly
+        // marks them (so that exactly the vertices the reference path shades
+        // are shaded).
         forEachSegment([this](uint32_t begin, uint32_t count) { markSegment(begin, count); });
         shadeMarked();
       }
@@ -189,7 +192,14 @@ class DrawContext {
       // tile and hierarchical-Z counters) break at the same triangles at
       // every thread count.
       parallelSetup_ = binned_ && direct_;
-      forEachSegment([this](uint32_t begin, uint32_t count) { runSegment(begin, count); });
+      const bool listAhead = parallelSetup_ && shadeAhead_ && state_.topology == Topology::TriangleList;
+      forEachSegment([this, listAhead](uint32_t begin, uint32_t count) {
+        if (listAhead) {
+          runTriangleList(begin, count);
+        } else {
+          runSegment(begin, count);
+        }
+      });
       // The next instance overwrites the shaded vertices these read.
       if (parallelSetup_) setUpPending();
     }
@@ -243,11 +253,43 @@ class DrawContext {
   }
 
   void markSegment(uint32_t begin, uint32_t count) {
+    if (state_.topology == Topology::TriangleList) {
+      // Every position of the segment up to the last whole triangle is a
+      // vertex of a triangle: no assembly needed to find them.
+      markPositions(begin, count / 3 * 3);
+      return;
+    }
     geometry::assemblePrimitives(state_.topology, count, provoking_,
                                  [&](const geometry::AssembledPrimitive& p) {
                                    for (int i = 0; i < p.vertexCount; ++i)
                                      scratch_.state[vertexAt(begin + p.v[i]).second] = kNeeded;
                                  });
+  }
+
+  // Marks the slots of draw positions begin .. begin + count - 1, reading the
+  // indices with the index type resolved once (vertexAt per position).
+  void markPositions(uint32_t begin, uint32_t count) {
+    uint8_t* state = scratch_.state.data();
+    if (!args_.indexed) {
+      std::fill(state + begin, state + begin + count, uint8_t(kNeeded));
+      return;
+    }
+    const std::byte* base = inputs_.indexBuffer->bytes().data() + inputs_.indexOffset;
+    const uint64_t first = uint64_t(args_.first) + begin;
+    auto mark = [&](auto index) {
+      using Index = decltype(index);
+      for (uint32_t i = 0; i < count; ++i) {
+        Index v;
+        std::memcpy(&v, base + (first + i) * sizeof(Index), sizeof(Index));
+        const uint32_t vertex = uint32_t(int64_t(v) + args_.baseVertex);
+        state[vertex - extent_.minVertex] = kNeeded;
+      }
+    };
+    switch (inputs_.indexType) {
+      case IndexType::UInt8: mark(uint8_t{}); break;
+      case IndexType::UInt16: mark(uint16_t{}); break;
+      case IndexType::UInt32: mark(uint32_t{}); break;
+    }
   }
 
   // Shades every slot marked kNeeded, in chunks spread over the threads, 8
@@ -259,7 +301,7 @@ class DrawContext {
     const uint32_t chunks = (slots + kVertexChunk - 1) / kVertexChunk;
     std::vector<uint64_t> shadedPerChunk(chunks, 0);
     const uint32_t base = args_.indexed ? extent_.minVertex : args_.first;
-    vertexPool_->parallelFor(chunks, [&](uint32_t chunk, int) {
+    auto shadeChunk = [&](uint32_t chunk, int) {
       const uint32_t end = std::min(slots, (chunk + 1) * kVertexChunk);
       uint32_t group[8];
       int n = 0;
@@ -276,7 +318,12 @@ class DrawContext {
       uint64_t count = 0;
       for (uint32_t slot = chunk * kVertexChunk; slot < end; ++slot) count += scratch_.state[slot] == kShaded;
       shadedPerChunk[chunk] = count;
-    });
+    };
+    if (vertexPool_) {
+      vertexPool_->parallelFor(chunks, shadeChunk);
+    } else {
+      for (uint32_t chunk = 0; chunk < chunks; ++chunk) shadeChunk(chunk, 0);
+    }
     for (const uint64_t n : shadedPerChunk) stats_.verticesShaded += n;
   }
 
@@ -458,20 +505,63 @@ class DrawContext {
   void setUpPending() {
     std::vector<PendingTriangle>& pending = scratch_.pending;
     if (pending.empty()) return;
+    setUpTriangles(pending.size(), [&](size_t i, PendingTriangle& p, PipelineStats&) {
+      p = pending[i];
+      return true;
+    });
+    pending.clear();
+  }
+
+  // A segment of a triangle list whose vertices are all shaded already: the
+  // whole front end, assembly included, runs in the parallel parts, window
+  // by window. Primitive ids, counters and the order of the batch are those
+  // of runSegment + deferTriangle.
+  void runTriangleList(uint32_t begin, uint32_t count) {
+    setUpPending();  // earlier segments' triangles go first
+    const uint32_t triangles = count / 3;
+    const int provoking = provoking_ == ProvokingVertex::First ? 0 : 2;
+    const size_t stride = size_t(layout_.floatCount);
+    for (uint32_t t0 = 0; t0 < triangles; t0 += uint32_t(kSetupWindow)) {
+      const uint32_t n = std::min(uint32_t(kSetupWindow), triangles - t0);
+      const uint32_t firstId = primitiveId_;
+      primitiveId_ += n;
+      setUpTriangles(n, [&](size_t i, PendingTriangle& p, PipelineStats& stats) {
+        const uint32_t pos = begin + 3 * (t0 + uint32_t(i));
+        for (int k = 0; k < 3; ++k) p.slot[k] = uint32_t(vertexAt(pos + uint32_t(k)).second);
+        p.provoking = p.slot[provoking];
+        p.primitiveId = firstId + uint32_t(i);
+        ++stats.primitivesAssembled;
+        stats.verticesReferenced += 3;
+        for (int k = 0; k < 3; ++k) {
+          if (!finitePosition(scratch_.shaded.data() + size_t(p.slot[k]) * stride)) {
+            ++stats.primitivesInvalid;
+            return false;
+          }
+        }
+        return true;
+      });
+    }
+  }
+
+  // Sets up n triangles in kSetupParts parts (in parallel where there is a
+  // pool) and appends them to the batch in order. source(i, triangle, stats)
+  // gives triangle i of the n, or false for none.
+  template <class Source> void setUpTriangles(size_t n, Source&& source) {
     // The batch may point into the parts: render it before they are reused.
     flushBatch();
     const uint32_t parts = kSetupParts;
     if (scratch_.parts.size() < parts) scratch_.parts.resize(parts);
     std::vector<PipelineStats> partStats(parts);
-    const size_t per = (pending.size() + parts - 1) / parts;
+    const size_t per = (n + parts - 1) / parts;
     const size_t stride = size_t(layout_.floatCount);
     auto setUpPart = [&](uint32_t part, int) {
       SetupPart& out = scratch_.parts[part];
       out.clear();
       TriangleSink sink{*this, partStats[part], &out};
-      const size_t end = std::min(pending.size(), (part + 1) * per);
+      const size_t end = std::min(n, (part + 1) * per);
       for (size_t i = part * per; i < end; ++i) {
-        const PendingTriangle& p = pending[i];
+        PendingTriangle p;
+        if (!source(i, p, partStats[part])) continue;
         const size_t slot[3] = {p.slot[0], p.slot[1], p.slot[2]};
         const float* v[3];
         for (int k = 0; k < 3; ++k) v[k] = scratch_.shaded.data() + slot[k] * stride;
@@ -484,7 +574,6 @@ class DrawContext {
     } else {
       for (uint32_t part = 0; part < parts; ++part) setUpPart(part, 0);
     }
-    pending.clear();
     for (uint32_t part = 0; part < parts; ++part) {
       stats_ += partStats[part];
       const SetupPart& out = scratch_.parts[part];
@@ -630,6 +719,7 @@ class DrawContext {
   bool direct_ = true;
   std::unordered_map<uint32_t, size_t> slots_;
   pipeline::ThreadPool* vertexPool_ = nullptr;  // set when vertices are shaded in parallel
+  bool shadeAhead_ = false;                     // vertices shaded 8 lanes wide before assembly (fast path)
 
   bool binned_ = false;                       // triangles go to the tiled back end (the fast path)
   pipeline::ThreadPool* pool_ = nullptr;      // set when the tiles render in parallel

@@ -66,6 +66,25 @@ SetupResult setupTriangle(const TriangleSetupContext& ctx, const float* const v[
     case CullMode::FrontAndBack: return SetupResult::CulledFace;
   }
 
+  // Pixels px whose centre px * 256 + 128 lies within the bounding box;
+  // before the copies below, since most triangles of a dense mesh have none.
+  const int64_t half = kSubpixelOne / 2;
+  const int64_t minX = std::min({x[0], x[1], x[2]}), maxX = std::max({x[0], x[1], x[2]});
+  const int64_t minY = std::min({y[0], y[1], y[2]}), maxY = std::max({y[0], y[1], y[2]});
+  if (ctx.samples > 1) {
+    // Samples lie anywhere in [x, x + 1): every pixel the bounding box touches.
+    t.bounds.x0 = int(std::max<int64_t>(floorPixels(minX), ctx.scissor.x0));
+    t.bounds.y0 = int(std::max<int64_t>(floorPixels(minY), ctx.scissor.y0));
+    t.bounds.x1 = int(std::min<int64_t>(floorPixels(maxX) + 1, ctx.scissor.x1));
+    t.bounds.y1 = int(std::min<int64_t>(floorPixels(maxY) + 1, ctx.scissor.y1));
+  } else {
+    t.bounds.x0 = int(std::max<int64_t>(ceilPixels(minX - half), ctx.scissor.x0));
+    t.bounds.y0 = int(std::max<int64_t>(ceilPixels(minY - half), ctx.scissor.y0));
+    t.bounds.x1 = int(std::min<int64_t>(floorPixels(maxX - half) + 1, ctx.scissor.x1));
+    t.bounds.y1 = int(std::min<int64_t>(floorPixels(maxY - half) + 1, ctx.scissor.y1));
+  }
+  if (t.bounds.x0 >= t.bounds.x1 || t.bounds.y0 >= t.bounds.y1) return SetupResult::CulledArea;
+
   // Reorder to area2 > 0 by swapping vertices 1 and 2.
   const int order[3] = {0, counterClockwise ? 2 : 1, counterClockwise ? 1 : 2};
   for (int i = 0; i < 3; ++i) {
@@ -84,24 +103,6 @@ SetupResult setupTriangle(const TriangleSetupContext& ctx, const float* const v[
     const int64_t dy = t.y[b] - t.y[a], dx = t.x[b] - t.x[a];
     t.topLeft[i] = dy < 0 || (dy == 0 && dx > 0);
   }
-
-  // Pixels px whose centre px * 256 + 128 lies within the bounding box.
-  const int64_t half = kSubpixelOne / 2;
-  const int64_t minX = std::min({t.x[0], t.x[1], t.x[2]}), maxX = std::max({t.x[0], t.x[1], t.x[2]});
-  const int64_t minY = std::min({t.y[0], t.y[1], t.y[2]}), maxY = std::max({t.y[0], t.y[1], t.y[2]});
-  if (ctx.samples > 1) {
-    // Samples lie anywhere in [x, x + 1): every pixel the bounding box touches.
-    t.bounds.x0 = int(std::max<int64_t>(floorPixels(minX), ctx.scissor.x0));
-    t.bounds.y0 = int(std::max<int64_t>(floorPixels(minY), ctx.scissor.y0));
-    t.bounds.x1 = int(std::min<int64_t>(floorPixels(maxX) + 1, ctx.scissor.x1));
-    t.bounds.y1 = int(std::min<int64_t>(floorPixels(maxY) + 1, ctx.scissor.y1));
-  } else {
-    t.bounds.x0 = int(std::max<int64_t>(ceilPixels(minX - half), ctx.scissor.x0));
-    t.bounds.y0 = int(std::max<int64_t>(ceilPixels(minY - half), ctx.scissor.y0));
-    t.bounds.x1 = int(std::min<int64_t>(floorPixels(maxX - half) + 1, ctx.scissor.x1));
-    t.bounds.y1 = int(std::min<int64_t>(floorPixels(maxY - half) + 1, ctx.scissor.y1));
-  }
-  if (t.bounds.x0 >= t.bounds.x1 || t.bounds.y0 >= t.bounds.y1) return SetupResult::CulledArea;
 
   t.depthBias = polygonOffset(ctx, t);
   return SetupResult::Ok;
