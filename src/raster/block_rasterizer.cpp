@@ -11,7 +11,6 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
-#include <optional>
 
 #include "raster/rasterizer.hpp"
 #include "setup/interpolation.hpp"
@@ -51,12 +50,21 @@ template <int N> Float<N> edgeToFloat(simd::detail::VectorOf<int64_t, N> e) {
 }
 
 // Edge values of a span's N lanes relative to its top-left pixel centre.
+// Computed on a triangle's first span (most triangles of a dense mesh have
+// none); left uninitialised until then rather than held in a std::optional,
+// which would zero its hundreds of bytes on every call.
 template <int N> struct SpanOffsets {
   simd::detail::VectorOf<int64_t, N> edge[3];
-  SpanOffsets(const int64_t stepX[3], const int64_t stepY[3]) {
-    for (int i = 0; i < 3; ++i) {
-      for (int k = 0; k < N; ++k) edge[i][k] = (2 * (k / 4) + (k & 1)) * stepX[i] + ((k >> 1) & 1) * stepY[i];
+  bool ready = false;
+  const SpanOffsets& get(const int64_t stepX[3], const int64_t stepY[3]) {
+    if (!ready) {
+      for (int i = 0; i < 3; ++i) {
+        for (int k = 0; k < N; ++k)
+          edge[i][k] = (2 * (k / 4) + (k & 1)) * stepX[i] + ((k >> 1) & 1) * stepY[i];
+      }
+      ready = true;
     }
+    return *this;
   }
 };
 
@@ -143,9 +151,8 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
   in.frontFacing = in8.frontFacing = in16.frontFacing = t.frontFacing;
   in.primitiveId = in8.primitiveId = in16.primitiveId = info.primitiveId;
   const bool spans = laneWidth > 4 && backend.spans();
-  // Computed on the first span: most triangles of a dense mesh have none.
-  std::optional<SpanOffsets<8>> offsets8;
-  std::optional<SpanOffsets<16>> offsets16;
+  SpanOffsets<8> offsets8;
+  SpanOffsets<16> offsets16;
 
   for (int by = r.y0 & ~(kBlockSize - 1); by < r.y1; by += kBlockSize) {
     for (int bx = r.x0 & ~(kBlockSize - 1); bx < r.x1; bx += kBlockSize) {
@@ -205,8 +212,7 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
           if (laneWidth == 16) {
             const uint32_t coverage = spanCoverage<16>(mask, shift);
             if (coverage) {
-              if (!offsets16) offsets16.emplace(stepX, stepY);
-              shadeSpan<16>(t, info, *offsets16, e, bx, qy, coverage, in16, backend);
+              shadeSpan<16>(t, info, offsets16.get(stepX, stepY), e, bx, qy, coverage, in16, backend);
             }
           } else {
             for (int half = 0; half < 2; ++half) {
@@ -214,8 +220,7 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
               if (!coverage) continue;
               int64_t eh[3];
               for (int i = 0; i < 3; ++i) eh[i] = e[i] + 4 * half * stepX[i];
-              if (!offsets8) offsets8.emplace(stepX, stepY);
-              shadeSpan<8>(t, info, *offsets8, eh, bx + 4 * half, qy, coverage, in8, backend);
+              shadeSpan<8>(t, info, offsets8.get(stepX, stepY), eh, bx + 4 * half, qy, coverage, in8, backend);
             }
           }
           for (int i = 0; i < 3; ++i) quadRow[i] += 2 * stepY[i];
