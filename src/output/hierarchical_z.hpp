@@ -82,6 +82,14 @@ class TileDepthBounds {
     tileKnown_ = false;
   }
 
+  // As reset, for a tile that holds `word` everywhere (just cleared): the
+  // bounds are known without reading the buffer.
+  void resetUniform(DepthStencilTarget* ds, int x0, int y0, uint32_t word) {
+    reset(ds, x0, y0);
+    bounds_.fill({word, word});
+    known_.fill(true);
+  }
+
   // Bounds over the whole tile (the level above the blocks).
   DepthBounds tile() {
     if (!tileKnown_) {

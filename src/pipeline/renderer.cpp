@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <string>
 #include <thread>
 #include <unordered_map>
@@ -109,24 +110,41 @@ struct DrawScratch {
   std::vector<std::vector<uint32_t>> bins;         // per tile: indices into batch, in submission order
   std::vector<raster::BlockRasterScratch> raster;  // per worker
   std::vector<PendingTriangle> pending;
-  std::vector<SetupPart> parts;  // kSetupParts
+  std::vector<uint32_t> busyTiles;  // the tiles of a batch with triangles in their bins
+  std::vector<SetupPart> parts;     // kSetupParts
 };
 
 namespace {
 
 enum : uint8_t { kUnused = 0, kNeeded = 1, kShaded = 2 };
+
+// What one thread writes all the time (its counters, its hierarchical-Z
+// bounds), a cache line apart from the next thread's: neighbours in a plain
+// vector would share the line at their boundary and pass it back and forth.
+template <class T> struct alignas(64) PerThread { T value{}; };
 constexpr size_t kSetupWindow = 4096;    // triangles the parallel front end sets up at once
 constexpr uint32_t kSetupParts = 16;     // in this many parts (any thread count gives the same result)
 constexpr uint32_t kVertexChunk = 2048;  // vertices per parallel vertex-shading task
 
 // Everything one draw needs, set up once.
+// The pending fast clears a draw applies tile by tile, just before it renders
+// a tile (Renderer::draw fills these in: it alone reaches the targets'
+// pending tiles). Tiles are numbered row by row in kTileSize squares.
+struct TileClears {
+  std::function<void(size_t tile)> colors;
+  // Writes the depth/stencil clear of the tile if it is pending; then true,
+  // with the depth word the tile now holds everywhere.
+  std::function<bool(size_t tile, uint32_t& word)> depthStencil;
+};
+
 class DrawContext {
  public:
   DrawContext(const Framebuffer& fb, const PipelineState& state, const VertexInputs& inputs,
               const ShaderSet& shaders, const DrawArgs& args, const pipeline::DrawExtent& extent,
               PipelineStats& stats, pipeline::ThreadPool* pool, bool fast, int laneWidth,
-              DrawScratch& scratch)
-      : fb_(fb),
+              DrawScratch& scratch, const TileClears* clears)
+      : clears_(clears),
+        fb_(fb),
         state_(state),
         inputs_(inputs),
         shaders_(shaders),
@@ -551,17 +569,17 @@ class DrawContext {
     flushBatch();
     const uint32_t parts = kSetupParts;
     if (scratch_.parts.size() < parts) scratch_.parts.resize(parts);
-    std::vector<PipelineStats> partStats(parts);
+    std::vector<PerThread<PipelineStats>> partStats(parts);
     const size_t per = (n + parts - 1) / parts;
     const size_t stride = size_t(layout_.floatCount);
     auto setUpPart = [&](uint32_t part, int) {
       SetupPart& out = scratch_.parts[part];
       out.clear();
-      TriangleSink sink{*this, partStats[part], &out};
+      TriangleSink sink{*this, partStats[part].value, &out};
       const size_t end = std::min(n, (part + 1) * per);
       for (size_t i = part * per; i < end; ++i) {
         PendingTriangle p;
-        if (!source(i, p, partStats[part])) continue;
+        if (!source(i, p, partStats[part].value)) continue;
         const size_t slot[3] = {p.slot[0], p.slot[1], p.slot[2]};
         const float* v[3];
         for (int k = 0; k < 3; ++k) v[k] = scratch_.shaded.data() + slot[k] * stride;
@@ -575,7 +593,7 @@ class DrawContext {
       for (uint32_t part = 0; part < parts; ++part) setUpPart(part, 0);
     }
     for (uint32_t part = 0; part < parts; ++part) {
-      stats_ += partStats[part];
+      stats_ += partStats[part].value;
       const SetupPart& out = scratch_.parts[part];
       for (size_t i = 0; i < out.size(); ++i) {
         batch_.push_back(&out[i]);
@@ -617,23 +635,33 @@ class DrawContext {
       }
     }
     const int workers = pool_ ? pool_->threadCount() : 1;
-    std::vector<PipelineStats> workerStats(static_cast<size_t>(workers));
+    std::vector<PerThread<PipelineStats>> workerStats(static_cast<size_t>(workers));
     std::vector<output::FragmentBackend> backends;
     backends.reserve(size_t(workers));
     for (int w = 0; w < workers; ++w) {
       backends.emplace_back(fb_, state_, shaders_, transform_.minDepth, transform_.maxDepth,
-                            workerStats[size_t(w)], true);
+                            workerStats[size_t(w)].value, true);
     }
-    std::vector<output::TileDepthBounds> hiz(static_cast<size_t>(workers));
+    std::vector<PerThread<output::TileDepthBounds>> hiz(static_cast<size_t>(workers));
     if (scratch_.raster.size() < size_t(workers)) scratch_.raster.resize(size_t(workers));
     auto renderTile = [&](uint32_t tile, int worker) {
       if (bins_[tile].empty()) return;
       const int tx = int(tile) % tilesX, ty = int(tile) / tilesX;
       const setup::PixelRect clip{tx * kTileSize, ty * kTileSize, (tx + 1) * kTileSize, (ty + 1) * kTileSize};
-      PipelineStats& stats = workerStats[size_t(worker)];
+      PipelineStats& stats = workerStats[size_t(worker)].value;
       ++stats.tilesTouched;
-      output::TileDepthBounds& bounds = hiz[size_t(worker)];
-      bounds.reset(fb_.depthStencil, clip.x0, clip.y0);
+      output::TileDepthBounds& bounds = hiz[size_t(worker)].value;
+      uint32_t clearedWord = 0;
+      bool depthCleared = false;
+      if (clears_) {
+        clears_->colors(tile);
+        depthCleared = clears_->depthStencil(tile, clearedWord);
+      }
+      if (depthCleared) {
+        bounds.resetUniform(fb_.depthStencil, clip.x0, clip.y0, clearedWord);
+      } else {
+        bounds.reset(fb_.depthStencil, clip.x0, clip.y0);
+      }
       raster::InterpolationInfo info = interp_;
       for (const uint32_t i : bins_[tile]) {
         const BinnedTriangle& b = *batch_[i];
@@ -650,11 +678,18 @@ class DrawContext {
       }
     };
     if (pool_) {
-      pool_->parallelFor(uint32_t(bins_.size()), renderTile);
+      // Only the tiles with triangles become items: a batch of small
+      // triangles meets few of them.
+      std::vector<uint32_t>& busy = scratch_.busyTiles;
+      busy.clear();
+      for (uint32_t tile = 0; tile < bins_.size(); ++tile) {
+        if (!bins_[tile].empty()) busy.push_back(tile);
+      }
+      pool_->parallelFor(uint32_t(busy.size()), [&](uint32_t i, int worker) { renderTile(busy[i], worker); });
     } else {
       for (uint32_t tile = 0; tile < bins_.size(); ++tile) renderTile(tile, 0);
     }
-    for (const PipelineStats& s : workerStats) stats_ += s;
+    for (const PerThread<PipelineStats>& s : workerStats) stats_ += s.value;
     batchSize_ = 0;
     batch_.clear();
   }
@@ -721,6 +756,7 @@ class DrawContext {
   pipeline::ThreadPool* vertexPool_ = nullptr;  // set when vertices are shaded in parallel
   bool shadeAhead_ = false;                     // vertices shaded 8 lanes wide before assembly (fast path)
 
+  const TileClears* clears_;                  // null: every pending clear was applied before the draw
   bool binned_ = false;                       // triangles go to the tiled back end (the fast path)
   pipeline::ThreadPool* pool_ = nullptr;      // set when the tiles render in parallel
   size_t batchSize_ = 0;                      // triangles set up in scratch_.batch
@@ -803,8 +839,59 @@ void Renderer::draw(const Framebuffer& target, const PipelineState& state, const
   const pipeline::DrawExtent extent = pipeline::validateDraw(target, state, inputs, shaders, args);
   if (args.count == 0 || args.instanceCount == 0) return;
   if (!scratch_) scratch_ = std::make_unique<DrawScratch>();
-  DrawContext(target, state, inputs, shaders, args, extent, stats_, pool_.get(), path_ == RenderPath::Fast,
-              laneWidth_, *scratch_)
+  const bool fast = path_ == RenderPath::Fast;
+
+  // Fast clears: the tiled path (triangles on the fast path) writes pending
+  // clears tile by tile as it renders; every other path applies them first.
+  std::vector<ColorTarget*> colors;
+  for (ColorTarget* c : target.colors) {
+    if (c && std::find(colors.begin(), colors.end(), c) == colors.end()) colors.push_back(c);
+  }
+  DepthStencilTarget* const ds = target.depthStencil;
+  if (!(fast && isTriangleTopology(state.topology))) {
+    for (ColorTarget* c : colors) c->settle();
+    if (ds) ds->settle();
+    DrawContext(target, state, inputs, shaders, args, extent, stats_, pool_.get(), fast, laneWidth_,
+                *scratch_, nullptr)
+        .run();
+    return;
+  }
+  std::vector<detail::PendingTiles> colorTiles;
+  for (ColorTarget* c : colors) colorTiles.push_back(c->clear_.take());
+  detail::PendingTiles depthTiles = ds ? ds->clear_.take() : detail::PendingTiles{};
+  // What the draw leaves pending goes back to the targets, also if it throws.
+  struct GiveBack {
+    std::vector<ColorTarget*>& colors;
+    std::vector<detail::PendingTiles>& colorTiles;
+    DepthStencilTarget* ds;
+    detail::PendingTiles& depthTiles;
+    ~GiveBack() {
+      for (size_t i = 0; i < colors.size(); ++i) colors[i]->clear_.giveBack(std::move(colorTiles[i]));
+      if (ds) ds->clear_.giveBack(std::move(depthTiles));
+    }
+  } giveBack{colors, colorTiles, ds, depthTiles};
+  // Each tile is rendered by one worker: the flags of distinct tiles are
+  // distinct bytes.
+  TileClears clears;
+  clears.colors = [&](size_t tile) {
+    for (size_t i = 0; i < colors.size(); ++i) {
+      std::vector<uint8_t>& pending = colorTiles[i].pending;
+      if (tile < pending.size() && pending[tile]) {
+        colors[i]->fillTile(tile);
+        pending[tile] = 0;
+      }
+    }
+  };
+  clears.depthStencil = [&](size_t tile, uint32_t& word) {
+    std::vector<uint8_t>& pending = depthTiles.pending;
+    if (!ds || tile >= pending.size() || !pending[tile]) return false;
+    ds->fillTile(tile);
+    pending[tile] = 0;
+    word = ds->clearWord();
+    return true;
+  };
+  DrawContext(target, state, inputs, shaders, args, extent, stats_, pool_.get(), fast, laneWidth_, *scratch_,
+              &clears)
       .run();
 }
 

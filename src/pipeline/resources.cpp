@@ -77,9 +77,10 @@ Vec4f ColorTarget::readSample(int x, int y, int sample) const {
   return {};
 }
 
-void ColorTarget::writeSample(int x, int y, int sample, Vec4f c) {
-  std::byte* p = samplePixel(x, y, sample);
-  switch (format_) {
+namespace {
+// c converted to `format` at p (clamped and rounded for UNorm).
+void encodePixel(ColorFormat format, Vec4f c, std::byte* p) {
+  switch (format) {
     case ColorFormat::RGBA8_UNorm: {
       const uint8_t b[4] = {toUNorm8(c.x), toUNorm8(c.y), toUNorm8(c.z), toUNorm8(c.w)};
       std::memcpy(p, b, 4);
@@ -94,16 +95,66 @@ void ColorTarget::writeSample(int x, int y, int sample, Vec4f c) {
   }
 }
 
+}  // namespace
+
+void ColorTarget::writeSample(int x, int y, int sample, Vec4f c) {
+  encodePixel(format_, c, samplePixel(x, y, sample));
+}
+
 void ColorTarget::clear(Vec4f c) {
-  write(0, 0, c);
-  // Copy the converted pixel over the rest in doubling runs: a handful of
-  // large copies instead of one small copy per pixel.
-  size_t filled = bytesPerPixel();
-  while (filled < data_.size()) {
-    const size_t n = std::min(filled, data_.size() - filled);
-    std::memcpy(data_.data() + filled, data_.data(), n);
-    filled += n;
+  clear_.markAll(width_, height_, [&] { encodePixel(format_, c, clearPixel_.data()); });
+}
+
+void ColorTarget::fillTile(size_t i) const {
+  const detail::TileRect r = detail::tileRect(i, width_, height_);
+  const size_t bpp = bytesPerPixel_;
+  for (int s = 0; s < samples_; ++s) {
+    for (int y = r.y0; y < r.y1; ++y) {
+      std::byte* row = data_.data() + size_t(s) * planeBytes() + size_t(y) * rowPitch();
+      if (bpp == 4) {
+        uint32_t word;
+        std::memcpy(&word, clearPixel_.data(), 4);
+        std::fill_n(reinterpret_cast<uint32_t*>(row) + r.x0, r.x1 - r.x0, word);
+      } else {
+        for (int x = r.x0; x < r.x1; ++x) std::memcpy(row + size_t(x) * bpp, clearPixel_.data(), bpp);
+      }
+    }
   }
+}
+
+ColorTarget::ColorTarget(const ColorTarget& other)
+    : width_(other.width_),
+      height_(other.height_),
+      samples_(other.samples_),
+      format_(other.format_),
+      bytesPerPixel_(other.bytesPerPixel_) {
+  other.settle();
+  data_ = other.data_;
+}
+ColorTarget::ColorTarget(ColorTarget&& other)
+    : width_(other.width_),
+      height_(other.height_),
+      samples_(other.samples_),
+      format_(other.format_),
+      bytesPerPixel_(other.bytesPerPixel_) {
+  other.settle();
+  data_ = std::move(other.data_);
+}
+ColorTarget& ColorTarget::operator=(const ColorTarget& other) {
+  if (this != &other) *this = ColorTarget(other);
+  return *this;
+}
+ColorTarget& ColorTarget::operator=(ColorTarget&& other) {
+  if (this == &other) return *this;
+  other.settle();
+  clear_.forget();
+  width_ = other.width_;
+  height_ = other.height_;
+  samples_ = other.samples_;
+  format_ = other.format_;
+  bytesPerPixel_ = other.bytesPerPixel_;
+  data_ = std::move(other.data_);
+  return *this;
 }
 
 Vec4f ColorTarget::resolved(int x, int y) const {
@@ -143,6 +194,7 @@ void ColorTarget::resolveTo(ColorTarget& target) const {
 }
 
 std::vector<uint8_t> ColorTarget::toRGBA8() const {
+  settle();
   std::vector<uint8_t> out(size_t(width_) * size_t(height_) * 4);
   if (format_ == ColorFormat::RGBA8_UNorm && samples_ == 1) {
     std::memcpy(out.data(), data_.data(), out.size());
@@ -184,24 +236,70 @@ float DepthStencilTarget::decodeDepth(uint32_t stored) const {
 }
 
 float DepthStencilTarget::depth(int x, int y, int sample) const {
+  settle();
   return decodeDepth(depth_[(size_t(sample) * size_t(height_) + size_t(y)) * size_t(width_) + size_t(x)]);
 }
 uint8_t DepthStencilTarget::stencil(int x, int y, int sample) const {
+  settle();
   return stencil_.empty()
              ? 0
              : stencil_[(size_t(sample) * size_t(height_) + size_t(y)) * size_t(width_) + size_t(x)];
 }
 
 void DepthStencilTarget::clear(float depth, uint8_t stencil) {
-  clearDepth(depth);
-  clearStencil(stencil);
+  clear_.markAll(width_, height_, [&] {
+    clearWord_ = encodeDepth(depth);
+    clearStencil_ = stencil;
+  });
 }
 void DepthStencilTarget::clearDepth(float depth) {
+  settle();  // the stencil half of a pending clear
   const uint32_t v = encodeDepth(depth);
   std::fill(depth_.begin(), depth_.end(), v);
 }
 void DepthStencilTarget::clearStencil(uint8_t stencil) {
+  settle();
   std::fill(stencil_.begin(), stencil_.end(), stencil);
+}
+
+void DepthStencilTarget::fillTile(size_t i) const {
+  const detail::TileRect r = detail::tileRect(i, width_, height_);
+  for (int s = 0; s < samples_; ++s) {
+    for (int y = r.y0; y < r.y1; ++y) {
+      const size_t row = (size_t(s) * size_t(height_) + size_t(y)) * size_t(width_);
+      std::fill_n(depth_.data() + row + r.x0, r.x1 - r.x0, clearWord_);
+      if (!stencil_.empty()) std::memset(stencil_.data() + row + r.x0, clearStencil_, size_t(r.x1 - r.x0));
+    }
+  }
+}
+
+DepthStencilTarget::DepthStencilTarget(const DepthStencilTarget& other)
+    : width_(other.width_), height_(other.height_), samples_(other.samples_), format_(other.format_) {
+  other.settle();
+  depth_ = other.depth_;
+  stencil_ = other.stencil_;
+}
+DepthStencilTarget::DepthStencilTarget(DepthStencilTarget&& other)
+    : width_(other.width_), height_(other.height_), samples_(other.samples_), format_(other.format_) {
+  other.settle();
+  depth_ = std::move(other.depth_);
+  stencil_ = std::move(other.stencil_);
+}
+DepthStencilTarget& DepthStencilTarget::operator=(const DepthStencilTarget& other) {
+  if (this != &other) *this = DepthStencilTarget(other);
+  return *this;
+}
+DepthStencilTarget& DepthStencilTarget::operator=(DepthStencilTarget&& other) {
+  if (this == &other) return *this;
+  other.settle();
+  clear_.forget();
+  width_ = other.width_;
+  height_ = other.height_;
+  samples_ = other.samples_;
+  format_ = other.format_;
+  depth_ = std::move(other.depth_);
+  stencil_ = std::move(other.stencil_);
+  return *this;
 }
 
 }  // namespace tessera
