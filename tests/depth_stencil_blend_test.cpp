@@ -426,10 +426,10 @@ struct DualSourceFs {
 
 Vec4f toVec(const std::array<double, 4>& a) { return {float(a[0]), float(a[1]), float(a[2]), float(a[3])}; }
 
-// Draws source s (and s1) over destination d with `blend` into a 2 x 2 target of `format`
-// and returns pixel (1, 1).
+// Draws source s (and s1) over destination d with `blend` into a 16 x 16 target of `format` (big
+// enough for the fast path's 8-lane spans) and returns pixel (9, 9).
 Vec4f blendPixel(ColorFormat format, const BlendTargetState& blend, const BlendInputs& in) {
-  ColorTarget color(2, 2, format);
+  ColorTarget color(16, 16, format);
   color.clear(toVec(in.d));
   Framebuffer fb{{&color}, nullptr};
   PipelineState state = d3d();
@@ -439,7 +439,7 @@ Vec4f blendPixel(ColorFormat format, const BlendTargetState& blend, const BlendI
   DualSourceFs fs{toVec(in.s), toVec(in.s1)};
   Renderer r;
   test::drawTriangleList(r, fb, state, bindShaders(vs, fs), fullScreen(0.5f));
-  return color.read(1, 1);
+  return color.read(9, 9);
 }
 
 // Destination values are multiples of 1/255, so an RGBA8 target holds them exactly.

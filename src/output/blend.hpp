@@ -46,6 +46,20 @@ template <class F>
   return all(F(0.0f));
 }
 
+// Whether any of b's factors reads the second source colour / the blend
+// constant (so that the back end prepares them only then).
+inline bool readsFactor(const BlendTargetState& b, bool (*is)(BlendFactor)) {
+  return is(b.srcColor) || is(b.dstColor) || is(b.srcAlpha) || is(b.dstAlpha);
+}
+inline bool isSrc1Factor(BlendFactor f) {
+  return f == BlendFactor::Src1Color || f == BlendFactor::OneMinusSrc1Color || f == BlendFactor::Src1Alpha ||
+         f == BlendFactor::OneMinusSrc1Alpha;
+}
+inline bool isConstantFactor(BlendFactor f) {
+  return f == BlendFactor::ConstantColor || f == BlendFactor::OneMinusConstantColor ||
+         f == BlendFactor::ConstantAlpha || f == BlendFactor::OneMinusConstantAlpha;
+}
+
 template <class F> [[gnu::always_inline]] inline F blendOp(BlendOp op, F s, F sf, F d, F df) {
   switch (op) {
     case BlendOp::Add: return s * sf + d * df;

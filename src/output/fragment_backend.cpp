@@ -328,9 +328,11 @@ void FragmentBackend::shadeSpan(int qx, int qy, uint32_t coverage, FragmentInput
     if (b.enable) {
       BlendSources<F> s;
       s.src = span::clamp01(color);
-      s.src1 = span::clamp01(out.colors[1]);
-      const Vec4f& k = state_.blend.constant;
-      s.constant = span::clamp01(Vec4<F>(k.x, k.y, k.z, k.w));
+      if (readsFactor(b, isSrc1Factor)) s.src1 = span::clamp01(out.colors[1]);
+      if (readsFactor(b, isConstantFactor)) {
+        const Vec4f& k = state_.blend.constant;
+        s.constant = span::clamp01(Vec4<F>(k.x, k.y, k.z, k.w));
+      }
       s.dst = {span::channel<N>(old, 0), span::channel<N>(old, 1), span::channel<N>(old, 2),
                span::channel<N>(old, 3)};
       color = blend(b, s);
