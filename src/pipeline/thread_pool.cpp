@@ -16,11 +16,13 @@ ThreadPool::~ThreadPool() {
 }
 
 void ThreadPool::runItems(int worker) {
-  // job_ and jobSize_ were published under mutex_, which this thread took
-  // when it woke (or set them itself).
   for (;;) {
-    const uint32_t i = next_.fetch_add(1, std::memory_order_relaxed);
-    if (i >= jobSize_) return;
+    uint32_t i;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (next_ >= jobSize_) return;
+      i = next_++;
+    }
     (*job_)(i, worker);
   }
 }
@@ -53,7 +55,7 @@ void ThreadPool::parallelFor(uint32_t n, const std::function<void(uint32_t, int)
     std::lock_guard<std::mutex> lock(mutex_);
     job_ = &fn;
     jobSize_ = n;
-    next_.store(0, std::memory_order_relaxed);
+    next_ = 0;
     ++generation_;
   }
   wake_.notify_all();

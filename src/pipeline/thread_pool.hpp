@@ -2,7 +2,6 @@
 // takes part as worker 0, so a pool of N threads starts N - 1 of its own.
 #pragma once
 
-#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -36,9 +35,7 @@ class ThreadPool {
   std::condition_variable wake_, done_;
   const std::function<void(uint32_t, int)>* job_ = nullptr;
   uint32_t jobSize_ = 0;
-  // The next item to hand out: reset under mutex_ before a job is published,
-  // then taken without the lock (one atomic add per item).
-  std::atomic<uint32_t> next_{0};
+  uint32_t next_ = 0;        // next item to hand out (under mutex_)
   int busy_ = 0;             // workers inside the current job
   uint64_t generation_ = 0;  // counts jobs, so a worker runs each job once
   bool stop_ = false;
