@@ -141,7 +141,7 @@ template <class F> F exp2Core(F hi, F lo) {
 // |s| <= 0.1716, so the odd series s (K1 + K3 s^2 + ... + K11 s^10) truncates at 5e-11 relative. The
 // leading term s K1 is carried in double-float (s, K1 and the product each as hi + lo); the rest is a
 // correction below 1% of it, so plain float is enough there.
-template <class F> void log2Core(F x, F& hi, F& lo) {
+template <class F> [[gnu::always_inline]] inline void log2Core(F x, F& hi, F& lo) {
   using I = simd::IntOf<F>;
   const auto sub = x < F(1.17549435e-38f);  // subnormal: scale by 2^23 first (exact)
   const F xs = sel<F>(sub, x * F(8388608.0f), x);
@@ -263,7 +263,7 @@ template <LaneFloat F> F exp(F x) {
 
 // log2(x). log2(1) = 0 and log2(2^k) = k exactly; subnormals are exact-scaled first;
 // log2(+-0) = -inf; x < 0 (including -inf) -> NaN; log2(+inf) = +inf; NaN -> NaN.
-template <LaneFloat F> F log2(F x) {
+template <LaneFloat F> [[gnu::always_inline]] inline F log2(F x) {
   using namespace detail::fn;
   F hi, lo;
   log2Core(x, hi, lo);

@@ -20,6 +20,10 @@
 #include <cstdint>
 #include <cstring>
 
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
+
 namespace tessera::simd {
 
 template <int N> struct Int;
@@ -157,6 +161,15 @@ template <int N> struct Mask {
 
 // ---- masks -----------------------------------------------------------------
 template <int N> uint32_t bits(Mask<N> m) {
+#if defined(__AVX__)
+  if constexpr (N == 4) return uint32_t(_mm_movemask_ps(__m128(m.v)));
+  if constexpr (N == 8) return uint32_t(_mm256_movemask_ps(__m256(m.v)));
+  if constexpr (N == 16) {
+    const __m256 lo = __m256(__builtin_shufflevector(m.v, m.v, 0, 1, 2, 3, 4, 5, 6, 7));
+    const __m256 hi = __m256(__builtin_shufflevector(m.v, m.v, 8, 9, 10, 11, 12, 13, 14, 15));
+    return uint32_t(_mm256_movemask_ps(lo)) | (uint32_t(_mm256_movemask_ps(hi)) << 8);
+  }
+#endif
   uint32_t r = 0;
   for (int i = 0; i < N; ++i) r |= (m.v[i] != 0 ? 1u : 0u) << i;
   return r;
@@ -191,37 +204,72 @@ template <int N> Int<N> max(Int<N> a, Int<N> b) { return select(a > b, a, b); }
 
 template <class F> F clamp(F x, F lo, F hi) { return min(max(x, lo), hi); }
 
+#if defined(__AVX__)
+namespace detail {
+// op4 / op8 applied to the 4- or 8-lane pieces of a (N = 4, 8, 16): the SSE4.1 / AVX forms of abs,
+// sqrt, floor, ceil, roundEven and trunc below, which give the same bits as the scalar std::
+// functions (sqrt is correctly rounded, rounding to an integer is exact, abs clears the sign bit).
+template <int N, class Op4, class Op8> Float<N> byPieces(Float<N> a, Op4 op4, Op8 op8) {
+  using V = typename Float<N>::Vec;
+  if constexpr (N == 4) {
+    return Float<N>::fromVector(V(op4(__m128(a.v))));
+  } else if constexpr (N == 8) {
+    return Float<N>::fromVector(V(op8(__m256(a.v))));
+  } else {
+    using V8 = VectorOf<float, 8>;
+    const V8 lo = V8(op8(__m256(__builtin_shufflevector(a.v, a.v, 0, 1, 2, 3, 4, 5, 6, 7))));
+    const V8 hi = V8(op8(__m256(__builtin_shufflevector(a.v, a.v, 8, 9, 10, 11, 12, 13, 14, 15))));
+    return Float<N>::fromVector(
+        __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
+  }
+}
+}  // namespace detail
+#define TESSERA_SIMD_PIECES(N, a, op4, op8) \
+  if constexpr (N > 1)                      \
+  return detail::byPieces<N>(               \
+      a, [](__m128 x) { return op4; }, [](__m256 x) { return op8; })
+#else
+#define TESSERA_SIMD_PIECES(N, a, op4, op8) static_cast<void>(0)
+#endif
+
 template <int N> Float<N> abs(Float<N> a) {
+  TESSERA_SIMD_PIECES(N, a, _mm_andnot_ps(_mm_set1_ps(-0.0f), x), _mm256_andnot_ps(_mm256_set1_ps(-0.0f), x));
   Float<N> r;
   for (int i = 0; i < N; ++i) r.v[i] = std::fabs(a.v[i]);
   return r;
 }
 template <int N> Float<N> sqrt(Float<N> a) {
+  TESSERA_SIMD_PIECES(N, a, _mm_sqrt_ps(x), _mm256_sqrt_ps(x));
   Float<N> r;
   for (int i = 0; i < N; ++i) r.v[i] = std::sqrt(a.v[i]);
   return r;
 }
 template <int N> Float<N> floor(Float<N> a) {
+  TESSERA_SIMD_PIECES(N, a, _mm_floor_ps(x), _mm256_floor_ps(x));
   Float<N> r;
   for (int i = 0; i < N; ++i) r.v[i] = std::floor(a.v[i]);
   return r;
 }
 template <int N> Float<N> ceil(Float<N> a) {
+  TESSERA_SIMD_PIECES(N, a, _mm_ceil_ps(x), _mm256_ceil_ps(x));
   Float<N> r;
   for (int i = 0; i < N; ++i) r.v[i] = std::ceil(a.v[i]);
   return r;
 }
 // Round half to even, as the default IEEE rounding mode does.
 template <int N> Float<N> roundEven(Float<N> a) {
+  TESSERA_SIMD_PIECES(N, a, _mm_round_ps(x, _MM_FROUND_NEARBYINT), _mm256_round_ps(x, _MM_FROUND_NEARBYINT));
   Float<N> r;
   for (int i = 0; i < N; ++i) r.v[i] = std::nearbyint(a.v[i]);
   return r;
 }
 template <int N> Float<N> trunc(Float<N> a) {
+  TESSERA_SIMD_PIECES(N, a, _mm_round_ps(x, _MM_FROUND_TRUNC), _mm256_round_ps(x, _MM_FROUND_TRUNC));
   Float<N> r;
   for (int i = 0; i < N; ++i) r.v[i] = std::trunc(a.v[i]);
   return r;
 }
+#undef TESSERA_SIMD_PIECES
 inline float abs(float a) { return std::fabs(a); }
 inline float sqrt(float a) { return std::sqrt(a); }
 inline float floor(float a) { return std::floor(a); }
