@@ -610,6 +610,17 @@ Texture noiseTexture(TextureDesc desc) {
   return t;
 }
 
+// The vectorised RGBA8 path converts c / 255 as c 2^-8 + c 0x1.010102p-16 (no division): the same float as
+// the division and texel::decode's table, for every c.
+TEST(SamplerDeterminism, UNorm8WithoutDivisionIsExact) {
+  for (int c = 0; c < 256; ++c) {
+    const float expected = float(c) / 255.0f;
+    EXPECT_EQ(detail::tex::unorm8ToFloat(float(c)), expected) << c;
+    EXPECT_EQ(detail::tex::unorm8ToFloat(Float<8>(float(c)))[5], expected) << c;
+    EXPECT_EQ(texel::kUNorm8ToFloat[size_t(c)], expected) << c;
+  }
+}
+
 TEST(SamplerDeterminism, SameBitsAtEveryLaneWidth) {
   const Texture rgba = [] {
     Texture t = noiseTexture({TextureType::Tex2D, TextureFormat::RGBA8_UNorm, 64, 32, 1, 1, 0});
@@ -664,6 +675,34 @@ TEST(SamplerDeterminism, SameBitsAtEveryLaneWidth) {
         sampleCompareGrad(depth, pcf, Vec2<F>(a[0], a[1]), a[7], Vec2<F>(a[3], a[4]), Vec2<F>(a[5], a[3]));
     return Vec4<F>(r, r, r, r);
   });
+  // A constant LOD puts every lane in the same levels: wide lanes take the vectorised RGBA8 bilinear path
+  // (gathered taps, c / 255 without a division, the opaque shortcut), float and Float<1> the per-lane taps.
+  Texture opaque = rgba;
+  for (int l = 0; l < opaque.levels(); ++l) {
+    std::span<uint8_t> bytes = opaque.levelData(l);
+    for (size_t i = 3; i < bytes.size(); i += 4) bytes[i] = 255;
+  }
+  const Texture npot = [] {
+    Texture t = noiseTexture({TextureType::Tex2D, TextureFormat::RGBA8_UNorm, 24, 10, 1, 1, 0});
+    t.generateMipmaps();
+    return t;
+  }();
+  const Texture rgbaArray =
+      noiseTexture({TextureType::Tex2DArray, TextureFormat::RGBA8_UNorm, 16, 8, 1, 3, 0});
+  const Sampler clampEdge = Sampler::trilinear(AddressMode::ClampToEdge);
+  for (const float lod : {-1.0f, 0.0f, 1.25f, 2.5f, 20.0f}) {
+    for (const Texture* t : std::array<const Texture*, 3>{&rgba, &opaque, &npot}) {
+      for (const Sampler* s : std::array<const Sampler*, 3>{&trilinear, &clampEdge, &mirrorOnce}) {
+        expectSameBitsAtEveryWidth("RGBA8, one level per vector",
+                                   [&]<class F>(const std::array<F, kInputs>& a) {
+                                     return sampleLevel(*t, *s, Vec2<F>(a[0], a[1]), F(lod));
+                                   });
+      }
+    }
+    expectSameBitsAtEveryWidth("RGBA8 array layer", [&]<class F>(const std::array<F, kInputs>& a) {
+      return sampleLevel(rgbaArray, trilinear, Vec3<F>(a[0], a[1], F(1.0f)), F(lod));
+    });
+  }
   // Implicit LOD needs whole quads: Float<4>, Float<8>, Float<16> (not float, not Float<1>).
   const auto in = makeInputs();
   const auto implicit = [&]<class F>(const std::array<F, kInputs>& a) {

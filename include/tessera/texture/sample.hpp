@@ -72,6 +72,10 @@
 #include <tessera/texture/sampler.hpp>
 #include <tessera/texture/texture.hpp>
 
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
 namespace tessera {
 
 namespace detail::tex {
@@ -105,11 +109,12 @@ template <class F> IntT<F> toIntClamped(F x) {
   return truncate(simd::clamp(x, F(-1073741824.0f), F(1073741824.0f)));
 }
 
-template <class F> F lerp(F a, F b, F t) { return a + (b - a) * t; }
-template <class F> Vec4<F> lerp(const Vec4<F>& a, const Vec4<F>& b, F t) {
+template <class F> [[gnu::always_inline]] inline F lerp(F a, F b, F t) { return a + (b - a) * t; }
+template <class F> [[gnu::always_inline]] inline Vec4<F> lerp(const Vec4<F>& a, const Vec4<F>& b, F t) {
   return {lerp(a.x, b.x, t), lerp(a.y, b.y, t), lerp(a.z, b.z, t), lerp(a.w, b.w, t)};
 }
-template <class F> Vec4<F> select4(MaskT<F> m, const Vec4<F>& a, const Vec4<F>& b) {
+template <class F>
+[[gnu::always_inline]] inline Vec4<F> select4(MaskT<F> m, const Vec4<F>& a, const Vec4<F>& b) {
   return {simd::select(m, a.x, b.x), simd::select(m, a.y, b.y), simd::select(m, a.z, b.z),
           simd::select(m, a.w, b.w)};
 }
@@ -182,57 +187,123 @@ template <class F> struct Taps {
   bool cubeSeamless = false;  // a cube face's taps: those beyond an edge come from the adjacent face
 };
 
+// ---- RGBA8 on whole vectors ------------------------------------------------------------------------------
+// c / 255 for the integers c in [0, 255] without a division: c 2^-8 is exact, c 0x1.010102p-16 is rounded
+// once, and their rounded sum is the float nearest c / 255 for every such c (texel::decode's table;
+// checked for all 256 by sample_test.cpp), so both forms give the same bits.
+template <class F> [[gnu::always_inline]] inline F unorm8ToFloat(F c) {
+  return c * F(0x1p-8f) + c * F(0x1.010102p-16f);
+}
+
+// The four UNorm8 channels of N RGBA8 texel words (r in the low byte).
+template <class F> [[gnu::always_inline]] inline F rgba8Channel(const IntT<F>& words, int c) {
+  return unorm8ToFloat(detail::tex::toFloat((words >> (8 * c)) & IntT<F>(0xff)));
+}
+template <class F> [[gnu::always_inline]] inline Vec4<F> rgba8Texels(const IntT<F>& words) {
+  return {rgba8Channel<F>(words, 0), rgba8Channel<F>(words, 1), rgba8Channel<F>(words, 2),
+          rgba8Channel<F>(words, 3)};
+}
+
+// Channel c of the bilinear blend of four RGBA8 taps (x0, y0), (x1, y0), (x0, y1), (x1, y1): first along x,
+// then y.
+template <class F>
+[[gnu::always_inline]] inline F bilerpRgba8(const IntT<F>& t00, const IntT<F>& t10, const IntT<F>& t01,
+                                            const IntT<F>& t11, const F& wx, const F& wy, int c) {
+  return lerp(lerp(rgba8Channel<F>(t00, c), rgba8Channel<F>(t10, c), wx),
+              lerp(rgba8Channel<F>(t01, c), rgba8Channel<F>(t11, c), wx), wy);
+}
+
+// The 32-bit words at base + 4 index[i] (AVX2 gathers where the build has them; loads are exact either way).
+template <int N>
+[[gnu::always_inline]] inline simd::Int<N> gatherWords(const uint8_t* base, simd::Int<N> index) {
+#if defined(__AVX2__)
+  using V = typename simd::Int<N>::Vec;
+  const auto* p = reinterpret_cast<const int*>(base);
+  if constexpr (N == 4) return simd::Int<N>::fromVector(V(_mm_i32gather_epi32(p, __m128i(index.v), 4)));
+  if constexpr (N == 8) return simd::Int<N>::fromVector(V(_mm256_i32gather_epi32(p, __m256i(index.v), 4)));
+  if constexpr (N == 16) {
+    using V8 = simd::detail::VectorOf<int32_t, 8>;
+    const V8 lo = V8(_mm256_i32gather_epi32(
+        p, __m256i(__builtin_shufflevector(index.v, index.v, 0, 1, 2, 3, 4, 5, 6, 7)), 4));
+    const V8 hi = V8(_mm256_i32gather_epi32(
+        p, __m256i(__builtin_shufflevector(index.v, index.v, 8, 9, 10, 11, 12, 13, 14, 15)), 4));
+    return simd::Int<N>::fromVector(
+        __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
+  }
+#endif
+  simd::Int<N> r;
+  for (int i = 0; i < N; ++i) std::memcpy(&r.v[i], base + size_t(uint32_t(index[i])) * 4, 4);
+  return r;
+}
+
+// Texel addressing of one RGBA8 level for all lanes at once: the level's layer, its size and (for power-of-
+// two sizes with repeat addressing, the common case) the wrap as a mask. Other address modes wrap per lane.
+template <class F> struct Rgba8Level {
+  const uint8_t* base;
+  const TextureLevel* level;
+  int pitch;  // texels per row
+  bool repeatPow2;
+
+  // False when the level's texel indices would not fit an int32 (then the caller takes the per-lane path).
+  [[gnu::always_inline]] bool init(const Texture& tex, const Sampler& smp, int levelIndex, int layer) {
+    const TextureLevel& l = tex.levelUnchecked(levelIndex);
+    level = &l;
+    base = tex.data() + l.offset + l.layerBytes * size_t(layer);
+    pitch = int(l.rowBytes / 4);
+    repeatPow2 = smp.addressU == AddressMode::Repeat && smp.addressV == AddressMode::Repeat &&
+                 (l.width & (l.width - 1)) == 0 && (l.height & (l.height - 1)) == 0;
+    return l.rowBytes / 4 * size_t(l.height) < (size_t(1) << 31);
+  }
+  [[gnu::always_inline]] IntT<F> wrapAxis(const IntT<F>& c, int size, AddressMode mode) const {
+    if (repeatPow2) return c & IntT<F>(size - 1);
+    if (mode == AddressMode::ClampToEdge) return simd::min(simd::max(c, IntT<F>(0)), IntT<F>(size - 1));
+    IntT<F> r;
+    for (int i = 0; i < kLanes<F>; ++i) put(r, i, wrap(get(c, i), size, mode));
+    return r;
+  }
+  [[gnu::always_inline]] IntT<F> wrapX(const IntT<F>& x, const Sampler& smp) const {
+    return wrapAxis(x, level->width, smp.addressU);
+  }
+  [[gnu::always_inline]] IntT<F> wrapY(const IntT<F>& y, const Sampler& smp) const {
+    return wrapAxis(y, level->height, smp.addressV);
+  }
+  [[gnu::always_inline]] IntT<F> load(const IntT<F>& x, const IntT<F>& y) const {
+    return gatherWords(base, y * IntT<F>(pitch) + x);
+  }
+};
+
 // RGBA8 footprints of 2D (and cube / array) lookups without a border: the
 // taps' texel words are collected per lane, then each tap's four channels are
 // converted for all lanes at once (c / 255, as texel::decode and its table).
 template <class F>
 void gatherRgba8Words(const Texture& tex, const Sampler& smp, const Taps<F>& t, Vec4<F>* out) {
   constexpr int N = kLanes<F>;
-  using Words = simd::detail::VectorOf<uint32_t, N>;
-  using Ints = simd::detail::VectorOf<int32_t, N>;
-  alignas(64) uint32_t words[4][N];
-  const uint8_t* data = tex.data();
-  // The common case, all lanes in one level and layer of a power-of-two texture with repeat
-  // addressing: the texel addresses are computed for all lanes at once.
+  // The common case, all lanes in one level and layer: the texel addresses are computed for all lanes at
+  // once.
   const int level0 = get(t.level, 0), layer0 = get(t.layer, 0);
-  const TextureLevel& l0 = tex.levelUnchecked(level0);
-  const bool uniform = simd::all(t.level == IntT<F>(level0)) && simd::all(t.layer == IntT<F>(layer0)) &&
-                       smp.addressU == AddressMode::Repeat && smp.addressV == AddressMode::Repeat &&
-                       (l0.width & (l0.width - 1)) == 0 && (l0.height & (l0.height - 1)) == 0 &&
-                       l0.rowBytes / 4 * size_t(l0.height) < (size_t(1) << 31);
-  if (uniform) {
-    const uint8_t* base = data + l0.offset + l0.layerBytes * size_t(layer0);
-    const IntT<F> wm(l0.width - 1), hm(l0.height - 1), pitch(int32_t(l0.rowBytes / 4));
+  Rgba8Level<F> lv;
+  if (simd::all(t.level == IntT<F>(level0)) && simd::all(t.layer == IntT<F>(layer0)) &&
+      lv.init(tex, smp, level0, layer0)) {
     for (int ky = 0; ky < t.ny; ++ky) {
-      const IntT<F> row = ((t.y0 + IntT<F>(ky)) & hm) * pitch;
-      for (int kx = 0; kx < t.nx; ++kx) {
-        const IntT<F> index = row + ((t.x0 + IntT<F>(kx)) & wm);
-        uint32_t* w = words[ky * t.nx + kx];
-        for (int i = 0; i < N; ++i) std::memcpy(&w[i], base + size_t(uint32_t(index[i])) * 4, 4);
-      }
+      const IntT<F> y = lv.wrapY(t.y0 + IntT<F>(ky), smp);
+      for (int kx = 0; kx < t.nx; ++kx)
+        out[ky * t.nx + kx] = rgba8Texels<F>(lv.load(lv.wrapX(t.x0 + IntT<F>(kx), smp), y));
     }
-  } else {
-    for (int i = 0; i < N; ++i) {
-      const TextureLevel& l = tex.levelUnchecked(get(t.level, i));
-      const uint8_t* base = data + l.offset + l.layerBytes * size_t(get(t.layer, i));
-      int xs[2], ys[2];
-      for (int k = 0; k < t.nx; ++k) xs[k] = wrap(get(t.x0, i) + k, l.width, smp.addressU);
-      for (int k = 0; k < t.ny; ++k) ys[k] = wrap(get(t.y0, i) + k, l.height, smp.addressV);
-      for (int ky = 0; ky < t.ny; ++ky) {
-        const uint8_t* row = base + size_t(ys[ky]) * l.rowBytes;
-        for (int kx = 0; kx < t.nx; ++kx) std::memcpy(&words[ky * t.nx + kx][i], row + size_t(xs[kx]) * 4, 4);
-      }
+    return;
+  }
+  IntT<F> words[4];
+  for (int i = 0; i < N; ++i) {
+    const TextureLevel& l = tex.levelUnchecked(get(t.level, i));
+    const uint8_t* base = tex.data() + l.offset + l.layerBytes * size_t(get(t.layer, i));
+    int xs[2], ys[2];
+    for (int k = 0; k < t.nx; ++k) xs[k] = wrap(get(t.x0, i) + k, l.width, smp.addressU);
+    for (int k = 0; k < t.ny; ++k) ys[k] = wrap(get(t.y0, i) + k, l.height, smp.addressV);
+    for (int ky = 0; ky < t.ny; ++ky) {
+      const uint8_t* row = base + size_t(ys[ky]) * l.rowBytes;
+      for (int kx = 0; kx < t.nx; ++kx) std::memcpy(&words[ky * t.nx + kx].v[i], row + size_t(xs[kx]) * 4, 4);
     }
   }
-  for (int tap = 0; tap < t.nx * t.ny; ++tap) {
-    Words w;
-    std::memcpy(&w, words[tap], sizeof(w));
-    F* channels[4] = {&out[tap].x, &out[tap].y, &out[tap].z, &out[tap].w};
-    for (int c = 0; c < 4; ++c) {
-      const Ints bytes = Ints((w >> uint32_t(8 * c)) & 0xffu);
-      *channels[c] = F::fromVector(__builtin_convertvector(bytes, typename F::Vec)) / F(255.0f);
-    }
-  }
+  for (int tap = 0; tap < t.nx * t.ny; ++tap) out[tap] = rgba8Texels<F>(words[tap]);
 }
 
 // Texel (x, y) of slice z of one layer (base = the layer's first byte), all in range.
@@ -425,11 +496,17 @@ template <class F> F compareTap(CompareOp op, F ref, F d) {
   return zero;
 }
 
-// One filtered lookup in mip level `level` (per lane) at normalised coordinates p (the first `dims` of
-// them), in layer `layer`. With `ref`, each tap's red channel becomes its comparison result first.
+// Texel-space coordinates, clamped to +-2^30 so that infinities and NaN (-> -2^30) give finite weights
+// and defined texel indices; beyond 2^23 every float is an integer anyway.
+template <class F> [[gnu::always_inline]] inline F texelSpace(F x) {
+  return simd::clamp(x, F(-1073741824.0f), F(1073741824.0f));
+}
+
+// The general lookup of filterLevel (below): any format, filter, dimension and address mode, per-lane
+// levels and layers, depth comparison.
 template <class F>
-Vec4<F> filterLevel(const Texture& tex, const Sampler& smp, int dims, Filter filter, const Vec3<F>& p,
-                    const IntT<F>& layer, const IntT<F>& level, const F* ref) {
+Vec4<F> filterLevelTaps(const Texture& tex, const Sampler& smp, int dims, Filter filter, const Vec3<F>& p,
+                        const IntT<F>& layer, const IntT<F>& level, const F* ref) {
   F w, h, d;
   for (int i = 0; i < kLanes<F>; ++i) {
     const TextureLevel& l = tex.levelUnchecked(get(level, i));
@@ -444,9 +521,6 @@ Vec4<F> filterLevel(const Texture& tex, const Sampler& smp, int dims, Filter fil
   taps.z0 = IntT<F>(0);
   taps.cubeSeamless = tex.type() == TextureType::Cube;
   IntT<F> corner(-1);
-  // Texel-space coordinates, clamped to +-2^30 so that infinities and NaN (-> -2^30) give finite
-  // weights and defined texel indices; beyond 2^23 every float is an integer anyway.
-  const auto texelSpace = [](F x) { return simd::clamp(x, F(-1073741824.0f), F(1073741824.0f)); };
   const F u = texelSpace(p.x * w);
   const F scaled[3] = {u, texelSpace(p.y * h), texelSpace(p.z * d)};
   if (filter == Filter::Nearest) {
@@ -484,6 +558,48 @@ Vec4<F> filterLevel(const Texture& tex, const Sampler& smp, int dims, Filter fil
   return lerp(near, far, weight[2]);
 }
 
+// The common lookup of RGBA8 2D and array textures: bilinear, every lane in one level and layer, no border
+// and no comparison. filterLevelTaps' operations in the same order (so the same bits), on whole vectors,
+// with the four taps as AVX2 gathers.
+template <class F>
+[[gnu::always_inline]] inline Vec4<F> filterRgba8Linear(const Rgba8Level<F>& lv, const Sampler& smp,
+                                                        const Vec3<F>& p) {
+  const F u = texelSpace(p.x * F(float(lv.level->width))) - F(0.5f);
+  const F v = texelSpace(p.y * F(float(lv.level->height))) - F(0.5f);
+  const F fu = simd::floor(u), fv = simd::floor(v);
+  const F wx = u - fu, wy = v - fv;
+  const IntT<F> x0 = toIntClamped(fu), y0 = toIntClamped(fv);
+  const IntT<F> xa = lv.wrapX(x0, smp), xb = lv.wrapX(x0 + IntT<F>(1), smp);
+  const IntT<F> ya = lv.wrapY(y0, smp), yb = lv.wrapY(y0 + IntT<F>(1), smp);
+  const IntT<F> t00 = lv.load(xa, ya), t10 = lv.load(xb, ya), t01 = lv.load(xa, yb), t11 = lv.load(xb, yb);
+  // Opaque footprints (every tap's alpha 255) filter to exactly 1: lerp(1, 1, w) = 1 + 0 w, w finite.
+  const bool opaque = simd::all(((t00 & t10 & t01 & t11) >> 24) == IntT<F>(-1));
+  return {bilerpRgba8<F>(t00, t10, t01, t11, wx, wy, 0), bilerpRgba8<F>(t00, t10, t01, t11, wx, wy, 1),
+          bilerpRgba8<F>(t00, t10, t01, t11, wx, wy, 2),
+          opaque ? F(1.0f) : bilerpRgba8<F>(t00, t10, t01, t11, wx, wy, 3)};
+}
+
+// One filtered lookup in mip level `level` (per lane) at normalised coordinates p (the first `dims` of
+// them), in layer `layer`. With `ref`, each tap's red channel becomes its comparison result first.
+template <class F>
+[[gnu::always_inline]] inline Vec4<F> filterLevel(const Texture& tex, const Sampler& smp, int dims,
+                                                  Filter filter, const Vec3<F>& p, const IntT<F>& layer,
+                                                  const IntT<F>& level, const F* ref) {
+  if constexpr (kLanes<F> >= 2) {
+    if (filter == Filter::Linear && dims == 2 && ref == nullptr &&
+        tex.format() == TextureFormat::RGBA8_UNorm && tex.type() != TextureType::Cube &&
+        smp.addressU != AddressMode::ClampToBorder && smp.addressV != AddressMode::ClampToBorder) {
+      const int level0 = get(level, 0), layer0 = get(layer, 0);
+      Rgba8Level<F> lv;
+      if (simd::all(level == IntT<F>(level0)) && simd::all(layer == IntT<F>(layer0)) &&
+          lv.init(tex, smp, level0, layer0)) {
+        return filterRgba8Linear(lv, smp, p);
+      }
+    }
+  }
+  return filterLevelTaps(tex, smp, dims, filter, p, layer, level, ref);
+}
+
 // Magnification / minification and mip level selection (sections 8.14.3, 8.15, 8.16) at a final
 // (biased, clamped) lambda per lane. Each path runs only when some lane needs it; a lane's result is
 // the same whichever paths its neighbours needed.
@@ -519,15 +635,17 @@ Vec4<F> sampleAtLambda(const Texture& tex, const Sampler& smp, int dims, const V
   return select4<F>(mag, magnified, minified);
 }
 
-template <class F> F finalLambda(const Sampler& smp, const F& lambdaBase) {
+template <class F> [[gnu::always_inline]] inline F finalLambda(const Sampler& smp, const F& lambdaBase) {
   const float bias = simd::clamp(smp.lodBias, -kMaxLodBias, kMaxLodBias);
   return simd::clamp(lambdaBase + F(bias), F(smp.minLod), F(smp.maxLod));
 }
 
 // Implicit or gradient LOD (section 8.14.1), with EXT_texture_filter_anisotropic's probes.
 template <class F>
-Vec4<F> sampleWithGradients(const Texture& tex, const Sampler& smp, int dims, const Vec3<F>& p,
-                            const IntT<F>& layer, const Vec3<F>& dx, const Vec3<F>& dy, const F* ref) {
+[[gnu::always_inline]] inline Vec4<F> sampleWithGradients(const Texture& tex, const Sampler& smp, int dims,
+                                                          const Vec3<F>& p, const IntT<F>& layer,
+                                                          const Vec3<F>& dx, const Vec3<F>& dy,
+                                                          const F* ref) {
   const TextureLevel& l0 = tex.levelUnchecked(0);
   const F sw(float(l0.width)), sh(float(l0.height)), sd(float(l0.depth));
   const F ux = dx.x * sw, vx = dx.y * sh, wx = dx.z * sd;
