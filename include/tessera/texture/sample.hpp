@@ -19,7 +19,8 @@
 // Level of detail, OpenGL 4.6 section 8.14.1: with (u, v, w) = (s, t, r) * the level-0 size,
 //   rho = max(sqrt(du/dx^2 + dv/dx^2 + dw/dx^2), sqrt(du/dy^2 + dv/dy^2 + dw/dy^2))  (max of lengths;
 //   1D: max(|du/dx|, |du/dy|); w only for 3D), lambda = log2(rho) + clamp(lodBias, -16, 16), clamped
-//   to [minLod, maxLod]; log2 is tessera::log2 (deterministic). Magnification when lambda <= c, with
+//   to [minLod, maxLod]; log2 is tessera::log2 (deterministic); without anisotropy, log2(rho) is computed as
+//   log2(rho^2) / 2 (no square root; the last bits differ). Magnification when lambda <= c, with
 //   c = 0.5 when magFilter is Linear and minFilter is Nearest with mipmaps (section 8.16), else 0; then
 //   level 0 with magFilter. Minification with minFilter, at the level(s) of section 8.14.3: mipFilter
 //   None: level 0; Nearest: ceil(lambda + 0.5) - 1 clamped to [0, q]; Linear: floor(lambda) and the
@@ -650,22 +651,26 @@ template <class F>
   const F sw(float(l0.width)), sh(float(l0.height)), sd(float(l0.depth));
   const F ux = dx.x * sw, vx = dx.y * sh, wx = dx.z * sd;
   const F uy = dy.x * sw, vy = dy.y * sh, wy = dy.z * sd;
-  F px, py;
+  // Squared lengths (1D: the lengths themselves).
+  F px2, py2;
   if (dims == 1) {
-    px = simd::abs(ux);
-    py = simd::abs(uy);
+    px2 = simd::abs(ux);
+    py2 = simd::abs(uy);
   } else if (dims == 2) {
-    px = simd::sqrt(ux * ux + vx * vx);
-    py = simd::sqrt(uy * uy + vy * vy);
+    px2 = ux * ux + vx * vx;
+    py2 = uy * uy + vy * vy;
   } else {
-    px = simd::sqrt(ux * ux + vx * vx + wx * wx);
-    py = simd::sqrt(uy * uy + vy * vy + wy * wy);
+    px2 = ux * ux + vx * vx + wx * wx;
+    py2 = uy * uy + vy * vy + wy * wy;
   }
   const int maxProbes = int(smp.maxAnisotropy);  // floor; validated to [1, 16]
   if (maxProbes < 2 || dims == 1) {
-    const F lambda = finalLambda(smp, log2(simd::max(px, py)));
-    return sampleAtLambda(tex, smp, dims, p, layer, lambda, ref);
+    // log2(rho) as log2(rho^2) / 2: no square root on the level of detail's path (it differs from
+    // log2(sqrt(rho^2)) only in the last bits, by the square root's rounding).
+    const F lambda = dims == 1 ? log2(simd::max(px2, py2)) : F(0.5f) * log2(simd::max(px2, py2));
+    return sampleAtLambda(tex, smp, dims, p, layer, finalLambda(smp, lambda), ref);
   }
+  const F px = simd::sqrt(px2), py = simd::sqrt(py2);
   const F pmax = simd::max(px, py), pmin = simd::min(px, py);
   const F n = simd::select(pmax > F(0.0f), simd::min(simd::ceil(pmax / pmin), F(float(maxProbes))), F(1.0f));
   const F lambda = finalLambda(smp, log2(pmax / n));
