@@ -143,8 +143,7 @@ class DrawContext {
               const ShaderSet& shaders, const DrawArgs& args, const pipeline::DrawExtent& extent,
               PipelineStats& stats, pipeline::ThreadPool* pool, bool fast, int laneWidth,
               DrawScratch& scratch, const TileClears* clears)
-      : clears_(clears),
-        fb_(fb),
+      : fb_(fb),
         state_(state),
         inputs_(inputs),
         shaders_(shaders),
@@ -159,6 +158,7 @@ class DrawContext {
         backend_(fb, state, shaders, transform_.minDepth, transform_.maxDepth, stats, fast),
         laneWidth_(laneWidth),
         scratch_(scratch) {
+    clears_ = clears;
     const Convention conv = state.raster.convention;
     provoking_ = state.raster.provokingVertex.value_or(conv == Convention::OpenGL ? ProvokingVertex::Last
                                                                                   : ProvokingVertex::First);
@@ -756,7 +756,7 @@ class DrawContext {
   pipeline::ThreadPool* vertexPool_ = nullptr;  // set when vertices are shaded in parallel
   bool shadeAhead_ = false;                     // vertices shaded 8 lanes wide before assembly (fast path)
 
-  const TileClears* clears_;                  // null: every pending clear was applied before the draw
+  const TileClears* clears_ = nullptr;        // null: every pending clear was applied before the draw
   bool binned_ = false;                       // triangles go to the tiled back end (the fast path)
   pipeline::ThreadPool* pool_ = nullptr;      // set when the tiles render in parallel
   size_t batchSize_ = 0;                      // triangles set up in scratch_.batch
