@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include <tessera/math/functions.hpp>
 #include <tessera/math/vec.hpp>
 #include <tessera/pipeline/resources.hpp>
 #include <tessera/pipeline/state.hpp>
@@ -146,11 +147,12 @@ template <class F> Vec4<F> clamp01(const Vec4<F>& c) {
 // The RGBA8 conversions per lane, for any N (the quad path uses N = 4).
 template <int N> using WordsOf = simd::detail::VectorOf<uint32_t, N>;
 
-// Channel c of RGBA8 pixels as floats: byte / 255.0f (ColorTarget::read).
+// Channel c of RGBA8 pixels as floats: byte / 255.0f (ColorTarget::read), the same
+// bits without the division (unorm8ToFloat).
 template <int N> Float<N> channel(WordsOf<N> w, int c) {
   using V = typename Float<N>::Vec;
   const auto bytes = simd::detail::VectorOf<int32_t, N>((w >> uint32_t(8 * c)) & 0xffu);
-  return Float<N>::fromVector(__builtin_convertvector(bytes, V)) / Float<N>(255.0f);
+  return unorm8ToFloat(Float<N>::fromVector(__builtin_convertvector(bytes, V)));
 }
 
 // ColorTarget::write's float -> UNorm8 rule per lane: 0 for NaN and c <= 0,

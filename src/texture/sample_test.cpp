@@ -615,8 +615,8 @@ Texture noiseTexture(TextureDesc desc) {
 TEST(SamplerDeterminism, UNorm8WithoutDivisionIsExact) {
   for (int c = 0; c < 256; ++c) {
     const float expected = float(c) / 255.0f;
-    EXPECT_EQ(detail::tex::unorm8ToFloat(float(c)), expected) << c;
-    EXPECT_EQ(detail::tex::unorm8ToFloat(Float<8>(float(c)))[5], expected) << c;
+    EXPECT_EQ(unorm8ToFloat(float(c)), expected) << c;
+    EXPECT_EQ(unorm8ToFloat(Float<8>(float(c)))[5], expected) << c;
     EXPECT_EQ(texel::kUNorm8ToFloat[size_t(c)], expected) << c;
   }
 }

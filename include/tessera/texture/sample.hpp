@@ -189,13 +189,6 @@ template <class F> struct Taps {
 };
 
 // ---- RGBA8 on whole vectors ------------------------------------------------------------------------------
-// c / 255 for the integers c in [0, 255] without a division: c 2^-8 is exact, c 0x1.010102p-16 is rounded
-// once, and their rounded sum is the float nearest c / 255 for every such c (texel::decode's table;
-// checked for all 256 by sample_test.cpp), so both forms give the same bits.
-template <class F> [[gnu::always_inline]] inline F unorm8ToFloat(F c) {
-  return c * F(0x1p-8f) + c * F(0x1.010102p-16f);
-}
-
 // The four UNorm8 channels of N RGBA8 texel words (r in the low byte).
 template <class F> [[gnu::always_inline]] inline F rgba8Channel(const IntT<F>& words, int c) {
   return unorm8ToFloat(detail::tex::toFloat((words >> (8 * c)) & IntT<F>(0xff)));
