@@ -220,7 +220,8 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
               if (!coverage) continue;
               int64_t eh[3];
               for (int i = 0; i < 3; ++i) eh[i] = e[i] + 4 * half * stepX[i];
-              shadeSpan<8>(t, info, offsets8.get(stepX, stepY), eh, bx + 4 * half, qy, coverage, in8, backend);
+              shadeSpan<8>(t, info, offsets8.get(stepX, stepY), eh, bx + 4 * half, qy, coverage, in8,
+                           backend);
             }
           }
           for (int i = 0; i < 3; ++i) quadRow[i] += 2 * stepY[i];
