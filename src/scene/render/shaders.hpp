@@ -172,6 +172,19 @@ struct SceneVs {
   }
 };
 
+// What the per-pixel programs read of SceneVs's varyings: the world position, both texcoord sets and
+// the vertex colour.
+template <class F> struct SceneVaryings {
+  Vec3<F> P;
+  Vec2<F> uv0, uv1;
+  Vec4<F> vc;
+  explicit SceneVaryings(const FragmentInput<F>& in)
+      : P(shading::loadVec3(in.varyings, 0)),
+        uv0(in.varyings[10], in.varyings[11]),
+        uv1(in.varyings[12], in.varyings[13]),
+        vc(in.varyings[14], in.varyings[15], in.varyings[16], in.varyings[17]) {}
+};
+
 // Per-vertex fixed-function lighting: GL's primary (emissive + ambient + diffuse) and secondary
 // (specular) colours, for both sides when the material is double-sided.
 struct GouraudVs {
@@ -224,9 +237,11 @@ template <bool kDiscard> struct PbrFs {
   template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
     const DrawUniforms& d = *draw;
     const FrameUniforms& fr = *frame;
-    const Vec3<F> P = shading::loadVec3(in.varyings, 0);
-    const Vec2<F> uv0(in.varyings[10], in.varyings[11]), uv1(in.varyings[12], in.varyings[13]);
-    const Vec4<F> vc(in.varyings[14], in.varyings[15], in.varyings[16], in.varyings[17]);
+    const SceneVaryings<F> v(in);
+    const Vec3<F>& P = v.P;
+    const Vec2<F>& uv0 = v.uv0;
+    const Vec2<F>& uv1 = v.uv1;
+    const Vec4<F>& vc = v.vc;
     Vec4<F> base = splat4<F>(d.baseColorFactor) * vc;
     if (d.baseColor.texture) base = base * sampleSlot(d.baseColor, uv0, uv1, in);
     if constexpr (kDiscard) out.discard(base.w < F(d.alphaCutoff));
@@ -303,9 +318,11 @@ template <bool kDiscard> struct ClassicFs {
   template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
     const DrawUniforms& d = *draw;
     const FrameUniforms& fr = *frame;
-    const Vec3<F> P = shading::loadVec3(in.varyings, 0);
-    const Vec2<F> uv0(in.varyings[10], in.varyings[11]), uv1(in.varyings[12], in.varyings[13]);
-    const Vec4<F> vc(in.varyings[14], in.varyings[15], in.varyings[16], in.varyings[17]);
+    const SceneVaryings<F> v(in);
+    const Vec3<F>& P = v.P;
+    const Vec2<F>& uv0 = v.uv0;
+    const Vec2<F>& uv1 = v.uv1;
+    const Vec4<F>& vc = v.vc;
     const ClassicSurface<F> s = classicSurface(d, in, uv0, uv1, vc.w * F(d.classic.alpha));
     if constexpr (kDiscard) out.discard(s.alpha < F(d.alphaCutoff));
     shading::MaterialLanes<F> m = shading::MaterialLanes<F>::from(d.classic);
