@@ -88,6 +88,9 @@ struct SceneOptions {
   // incomplete triangles before them.
   std::optional<IndexType> indexType;
   bool restart = false;
+  // The blend factors and ops (nothing: SrcAlpha, OneMinusSrcAlpha for colour, One,
+  // OneMinusSrcAlpha for alpha, Add); enable and writeMask come from the fields above.
+  std::optional<BlendTargetState> blendState;
 };
 
 // Random overlapping triangles, some huge, drawn over a cleared target.
@@ -151,12 +154,17 @@ Frame renderRandom(const SceneOptions& o, const Config& c) {
     state.stencil.front.depthFailOp = state.stencil.back.depthFailOp = StencilOp::Invert;
   }
   BlendTargetState& b = state.blend.targets[0];
+  if (o.blendState) {
+    b = *o.blendState;
+  } else {
+    b.srcColor = BlendFactor::SrcAlpha;
+    b.dstColor = BlendFactor::OneMinusSrcAlpha;
+    b.srcAlpha = BlendFactor::One;
+    b.dstAlpha = BlendFactor::OneMinusSrcAlpha;
+  }
   b.enable = o.blend;
-  b.srcColor = BlendFactor::SrcAlpha;
-  b.dstColor = BlendFactor::OneMinusSrcAlpha;
-  b.srcAlpha = BlendFactor::One;
-  b.dstAlpha = BlendFactor::OneMinusSrcAlpha;
   b.writeMask = o.writeMask;
+  state.blend.constant = {0.3f, 0.6f, 0.1f, 0.45f};
 
   Renderer renderer(c.threads);
   renderer.setPath(c.path);
@@ -261,6 +269,55 @@ TEST(FastPath, ColorWriteMaskAndFloatTargetsMatch) {
   floats.colorFormat = ColorFormat::RGBA32_Float;
   floats.triangles = 800;
   expectAllConfigsMatch(floats);
+}
+
+// The spans resolve each target's blend once per draw: the "over" factors
+// (SrcAlpha or One over OneMinusSrcAlpha, Add) are spelt out, the rest go
+// through blend(). Both must give the reference path's bits, also for
+// factors next to "over" that must not take its branch.
+TEST(FastPath, BlendFactorsAndOpsMatchTheReferenceInSpans) {
+  const BlendFactor kSources[] = {
+      BlendFactor::SrcAlpha,        BlendFactor::One,           BlendFactor::Zero,
+      BlendFactor::DstColor,        BlendFactor::ConstantColor, BlendFactor::SrcAlphaSaturate,
+      BlendFactor::OneMinusSrcAlpha};
+  const BlendFactor kDestinations[] = {BlendFactor::OneMinusSrcAlpha, BlendFactor::SrcAlpha,
+                                       BlendFactor::OneMinusDstAlpha, BlendFactor::OneMinusConstantAlpha,
+                                       BlendFactor::Src1Color};
+  std::vector<BlendTargetState> states;
+  for (const BlendFactor colorSource : kSources) {
+    for (const BlendFactor alphaSource : {BlendFactor::SrcAlpha, BlendFactor::One, BlendFactor::DstAlpha}) {
+      for (const BlendFactor destination : kDestinations) {
+        BlendTargetState b;
+        b.srcColor = colorSource;
+        b.srcAlpha = alphaSource;
+        b.dstColor = b.dstAlpha = destination;
+        states.push_back(b);
+      }
+    }
+  }
+  for (const BlendOp op : {BlendOp::Subtract, BlendOp::ReverseSubtract, BlendOp::Min, BlendOp::Max}) {
+    BlendTargetState b;  // "over" factors with another op: not "over"
+    b.srcColor = b.srcAlpha = BlendFactor::SrcAlpha;
+    b.dstColor = b.dstAlpha = BlendFactor::OneMinusSrcAlpha;
+    b.colorOp = op;
+    states.push_back(b);
+    b.colorOp = BlendOp::Add;
+    b.alphaOp = op;
+    states.push_back(b);
+  }
+  for (const BlendTargetState& b : states) {
+    SCOPED_TRACE("src " + std::to_string(int(b.srcColor)) + "/" + std::to_string(int(b.srcAlpha)) + " dst " +
+                 std::to_string(int(b.dstColor)) + " ops " + std::to_string(int(b.colorOp)) + "/" +
+                 std::to_string(int(b.alphaOp)));
+    SceneOptions o;
+    o.width = 64;  // even: every quad row is a span
+    o.height = 48;
+    o.triangles = 40;
+    o.blendState = b;
+    const Frame reference = renderRandom(o, {RenderPath::Reference, 4, 1});
+    for (const Config& c : {Config{RenderPath::Fast, 8, 1}, Config{RenderPath::Fast, 16, 2}})
+      expectSame(reference, renderRandom(o, c), c.name());
+  }
 }
 
 TEST(FastPath, EvenTargetsUseSpansAndMatch) {

@@ -52,6 +52,37 @@ FragmentBackend::FragmentBackend(const Framebuffer& fb, const PipelineState& sta
     if (c) width_ = c->width(), height_ = c->height();
   }
   if (ds) width_ = ds->width(), height_ = ds->height();
+  if (spans_) resolveSpanTargets();
+}
+
+// The fast path's draws start with their targets' pending clears taken by
+// the renderer (or applied), so these pointers settle nothing.
+void FragmentBackend::resolveSpanTargets() {
+  for (int t = 0; t < colorTargets_; ++t) {
+    ColorTarget* target = fb_.colors[size_t(t)];
+    const BlendTargetState& b = state_.blend.targets[size_t(t)];
+    if (!target || b.writeMask == 0) continue;
+    SpanTarget& s = spanTargets_[spanTargetCount_++];
+    s.pixels = reinterpret_cast<uint32_t*>(target->pixel(0, 0));
+    s.output = t;
+    s.writeBytes = rgba8::channelBytes(b.writeMask);
+    if (!b.enable) continue;
+    auto sourceByAlpha = [](BlendFactor f) { return f == BlendFactor::SrcAlpha || f == BlendFactor::One; };
+    const bool over = b.colorOp == BlendOp::Add && b.alphaOp == BlendOp::Add &&
+                      b.dstColor == BlendFactor::OneMinusSrcAlpha &&
+                      b.dstAlpha == BlendFactor::OneMinusSrcAlpha && sourceByAlpha(b.srcColor) &&
+                      sourceByAlpha(b.srcAlpha);
+    s.blend = over ? SpanTarget::Blend::Over : SpanTarget::Blend::General;
+    s.overColorByAlpha = b.srcColor == BlendFactor::SrcAlpha;
+    s.overAlphaByAlpha = b.srcAlpha == BlendFactor::SrcAlpha;
+    s.src1 = readsFactor(b, isSrc1Factor);
+    s.constant = readsFactor(b, isConstantFactor);
+  }
+  if (depthStencilActive_) {
+    DepthStencilTarget& ds = *fb_.depthStencil;
+    spanDepth_ = ds.depthRow(0);
+    spanDepthFloat_ = ds.format() == DepthFormat::D32_Float || ds.format() == DepthFormat::D32_Float_S8_UInt;
+  }
 }
 
 uint32_t FragmentBackend::depthWord(float z) const {
@@ -264,11 +295,11 @@ void FragmentBackend::shadeSpan(int qx, int qy, uint32_t coverage, FragmentInput
 
   auto test = [&](F depth, uint32_t lanes) -> uint32_t {
     if (!depthStencilActive_) return lanes;
-    DepthStencilTarget& ds = *fb_.depthStencil;
-    uint32_t* const row0 = ds.depthRow(qy) + qx;
-    uint32_t* const row1 = ds.depthRow(qy + 1) + qx;
+    uint32_t* const row0 = spanDepth_ + size_t(qy) * size_t(width_) + size_t(qx);
+    uint32_t* const row1 = row0 + width_;
     const typename L::Words stored = L::gather(row0, row1);
-    const typename L::Words word = span::depthWords<N>(ds, depth);
+    const typename L::Words word =
+        spanDepthFloat_ ? span::floatDepthWords<N>(depth) : span::depthWords<N>(*fb_.depthStencil, depth);
     const uint32_t pass = span::compareWords<N>(state_.depth.compare, word, stored) & lanes;
     stats_.depthFailed += uint64_t(std::popcount(lanes & ~pass));
     if (state_.depth.writeEnable && pass) {
@@ -315,31 +346,48 @@ void FragmentBackend::shadeSpan(int qx, int qy, uint32_t coverage, FragmentInput
   }
   if (!live) return;
   stats_.fragmentsPassed += uint64_t(std::popcount(live));
+  writeSpanColors<N>(qx, qy, live, out);
+}
 
-  for (int t = 0; t < colorTargets_; ++t) {
-    ColorTarget* target = fb_.colors[size_t(t)];
-    if (!target) continue;
-    const BlendTargetState& b = state_.blend.targets[size_t(t)];
-    if (b.writeMask == 0) continue;
-    uint32_t* const row0 = reinterpret_cast<uint32_t*>(target->pixel(qx, qy));
-    uint32_t* const row1 = reinterpret_cast<uint32_t*>(target->pixel(qx, qy + 1));
+// The span's colour writes: per lane the reference path's conversion, blend
+// and write-mask merge of each target.
+template <int N>
+void FragmentBackend::writeSpanColors(int qx, int qy, uint32_t live, const FragmentOutput<Float<N>>& out) {
+  using F = Float<N>;
+  using L = span::Lanes<N>;
+  const typename L::Words lanes = L::laneWords(live);
+  for (int t = 0; t < spanTargetCount_; ++t) {
+    const SpanTarget& target = spanTargets_[t];
+    uint32_t* const row0 = target.pixels + size_t(qy) * size_t(width_) + size_t(qx);
+    uint32_t* const row1 = row0 + width_;
     const typename L::Words old = L::gather(row0, row1);
-    Vec4<F> color = out.colors[size_t(t)];
-    if (b.enable) {
+    Vec4<F> color = out.colors[size_t(target.output)];
+    if (target.blend != SpanTarget::Blend::Off) {
       BlendSources<F> s;
       s.src = span::clamp01(color);
-      if (readsFactor(b, isSrc1Factor)) s.src1 = span::clamp01(out.colors[1]);
-      if (readsFactor(b, isConstantFactor)) {
-        const Vec4f& k = state_.blend.constant;
-        s.constant = span::clamp01(Vec4<F>(k.x, k.y, k.z, k.w));
-      }
       s.dst = {span::channel<N>(old, 0), span::channel<N>(old, 1), span::channel<N>(old, 2),
                span::channel<N>(old, 3)};
-      color = blend(b, s);
+      if (target.blend == SpanTarget::Blend::Over) {
+        // blend() with factors (SrcAlpha or One, OneMinusSrcAlpha) and Add:
+        // the same products and sums (a factor of one multiplies exactly).
+        const F one(1.0f);
+        const F a = s.src.w, inverse = one - a;
+        const F colorFactor = target.overColorByAlpha ? a : one;
+        const F alphaFactor = target.overAlphaByAlpha ? a : one;
+        color = {s.src.x * colorFactor + s.dst.x * inverse, s.src.y * colorFactor + s.dst.y * inverse,
+                 s.src.z * colorFactor + s.dst.z * inverse, s.src.w * alphaFactor + s.dst.w * inverse};
+      } else {
+        if (target.src1) s.src1 = span::clamp01(out.colors[1]);
+        if (target.constant) {
+          const Vec4f& k = state_.blend.constant;
+          s.constant = span::clamp01(Vec4<F>(k.x, k.y, k.z, k.w));
+        }
+        color = blend(state_.blend.targets[size_t(target.output)], s);
+      }
     }
     // Masked channels and lanes keep the stored bytes.
-    const typename L::Words keep = ~(L::laneWords(live) & rgba8::channelBytes(b.writeMask));
-    L::scatter(row0, row1, (span::pack<N>(color) & ~keep) | (old & keep));
+    const typename L::Words write = lanes & target.writeBytes;
+    L::scatter(row0, row1, (span::pack<N>(color) & write) | (old & ~write));
   }
 }
 

@@ -74,6 +74,27 @@ class FragmentBackend {
                         const Vec4<FragmentLanes>& src, const Vec4<FragmentLanes>& src1);
   void writeColors(int qx, int qy, uint32_t mask, const FragmentOutput<FragmentLanes>& out, bool quadFast);
 
+  // What a span writes to one colour target, resolved once per draw so that
+  // a span branches on none of the state.
+  struct SpanTarget {
+    enum class Blend : uint8_t {
+      Off,
+      // Add for colour and alpha, the destination weighted by 1 - source alpha,
+      // the source by its alpha or by one (unpremultiplied or premultiplied
+      // "over"): blend()'s operations, spelt out.
+      Over,
+      General,  // blend() with the factors chosen per span
+    };
+    uint32_t* pixels = nullptr;  // the target's RGBA8 words, width_ per row
+    int output = 0;              // the shader output it stores
+    Blend blend = Blend::Off;
+    bool overColorByAlpha = false, overAlphaByAlpha = false;  // Over: the source factors
+    bool src1 = false, constant = false;                      // General: the factors read them
+    uint32_t writeBytes = 0;                                  // the written channels' bytes
+  };
+  void resolveSpanTargets();
+  template <int N> void writeSpanColors(int qx, int qy, uint32_t live, const FragmentOutput<Float<N>>& out);
+
   const Framebuffer& fb_;
   const PipelineState& state_;
   const ShaderSet& shaders_;
@@ -86,6 +107,10 @@ class FragmentBackend {
   FragmentOutput<Float<8>> out8_;
   FragmentOutput<Float<16>> out16_;
   int clearedColors_ = 0;
+  SpanTarget spanTargets_[kMaxColorTargets];
+  int spanTargetCount_ = 0;
+  uint32_t* spanDepth_ = nullptr;  // the depth words, width_ per row (spans with a depth test)
+  bool spanDepthFloat_ = false;    // D32 words: the float's bits after encodeDepth's clamp
   BlockDepthWrites* tracked_ = nullptr;
   bool fast_ = false;
   bool spans_ = false;

@@ -80,15 +80,22 @@ template <int N> struct Lanes {
   }
 };
 
+// DepthStencilTarget::encodeDepth per lane for the D32 float formats:
+// encodeDepth's clamp (NaN and -0 to +0, at most 1), then the float's bits.
+template <int N> typename Lanes<N>::Words floatDepthWords(Float<N> z) {
+  typename Lanes<N>::Words w;
+  const Float<N> zero(0.0f), one(1.0f);
+  Float<N> c = simd::select(z > zero, z, zero);
+  c = simd::select(c > one, one, c);
+  std::memcpy(&w, &c.v, sizeof(w));
+  return w;
+}
+
 // DepthStencilTarget::encodeDepth per lane.
 template <int N> typename Lanes<N>::Words depthWords(const DepthStencilTarget& ds, Float<N> z) {
   typename Lanes<N>::Words w;
   if (ds.format() == DepthFormat::D32_Float || ds.format() == DepthFormat::D32_Float_S8_UInt) {
-    // encodeDepth's clamp (NaN and -0 to +0, at most 1), then the float's bits.
-    const Float<N> zero(0.0f), one(1.0f);
-    Float<N> c = simd::select(z > zero, z, zero);
-    c = simd::select(c > one, one, c);
-    std::memcpy(&w, &c.v, sizeof(w));
+    w = floatDepthWords<N>(z);
   } else {
     for (int i = 0; i < N; ++i) w[i] = ds.encodeDepth(z[i]);
   }

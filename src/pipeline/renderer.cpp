@@ -156,6 +156,7 @@ class DrawContext {
         rect_(drawRect(state, viewport_, extent.width, extent.height)),
         fetcher_(inputs),
         backend_(fb, state, shaders, transform_.minDepth, transform_.maxDepth, stats, fast),
+        varyingGroups_(layout_.varyingCount, shaders.table->interpolation.data()),
         laneWidth_(laneWidth),
         scratch_(scratch) {
     clears_ = clears;
@@ -185,6 +186,7 @@ class DrawContext {
     setup_.samples = backend_.samples();
     interp_.varyingCount = layout_.varyingCount;
     interp_.modes = shaders.table->interpolation.data();
+    interp_.groups = &varyingGroups_;
     if (fast && isTriangleTopology(state.topology)) {
       binned_ = true;
       batch_.reserve(size_t(kTriangleBatch));
@@ -744,6 +746,7 @@ class DrawContext {
   output::FragmentBackend backend_;
   geometry::ClipPlanes planes_;
   setup::TriangleSetupContext setup_;
+  setup::VaryingGroups varyingGroups_;
   raster::InterpolationInfo interp_;
   int laneWidth_ = 4;
   ProvokingVertex provoking_ = ProvokingVertex::Last;

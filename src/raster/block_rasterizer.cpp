@@ -11,6 +11,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include "raster/rasterizer.hpp"
 #include "setup/interpolation.hpp"
@@ -81,13 +82,13 @@ template <int N> uint32_t spanCoverage(uint64_t mask, int shift) {
 }
 
 template <int N>
-void shadeSpan(const setup::TriangleSetup& t, const InterpolationInfo& info, const SpanOffsets<N>& offsets,
+void shadeSpan(const setup::TriangleInterpolator& interpolate, const SpanOffsets<N>& offsets,
                const int64_t e[3], int qx, int qy, uint32_t coverage, FragmentInput<Float<N>>& in,
                output::FragmentBackend& backend) {
   Float<N> l[3];
   for (int i = 0; i < 3; ++i) l[i] = edgeToFloat<N>(offsets.edge[i] + e[i]);
   Float<N> z;
-  setup::interpolateTriangle(t, l, info.varyingCount, info.modes, info.flat, in, z);
+  interpolate(l, in, z);
   backend.shadeSpan<N>(qx, qy, coverage, in, z);
 }
 
@@ -153,6 +154,20 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
   const bool spans = laneWidth > 4 && backend.spans();
   SpanOffsets<8> offsets8;
   SpanOffsets<16> offsets16;
+  const std::optional<setup::VaryingGroups> ownGroups =
+      info.groups ? std::nullopt
+                  : std::optional<setup::VaryingGroups>(std::in_place, info.varyingCount, info.modes);
+  const setup::TriangleInterpolator interpolate(t, info.groups ? *info.groups : *ownGroups);
+  // The flat varyings go into each width's inputs once, on its first use.
+  bool flat4 = false, flat8 = false, flat16 = false;
+  auto withFlat = [&](auto& input, bool& written) -> const setup::TriangleInterpolator& {
+    if (!written) interpolate.writeFlat(info.flat, input), written = true;
+    return interpolate;
+  };
+  // Edge steps between a block's rows of quads and between the two 8-lane
+  // spans of a row.
+  int64_t quadStepY[3], halfStepX[3];
+  for (int i = 0; i < 3; ++i) quadStepY[i] = 2 * stepY[i], halfStepX[i] = 4 * stepX[i];
 
   for (int by = r.y0 & ~(kBlockSize - 1); by < r.y1; by += kBlockSize) {
     for (int bx = r.x0 & ~(kBlockSize - 1); bx < r.x1; bx += kBlockSize) {
@@ -200,54 +215,58 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
       output::BlockDepthWrites writes;
       if (useHiZ) backend.trackDepthWrites(&writes);
       const int qx0 = x0 & ~1, qy0 = y0 & ~1;
-      int64_t quadRow[3];
-      for (int i = 0; i < 3; ++i) quadRow[i] = edgeAt(i, qx0, qy0);
+      // The block's rows of quads as spans: every pixel of the rows lies in the targets.
+      const bool blockSpans = spans && bx + kBlockSize <= backend.width();
+      int64_t quadRow[3], spanRow[3];
+      for (int i = 0; i < 3; ++i) {
+        quadRow[i] = edgeAt(i, qx0, qy0);
+        spanRow[i] = quadRow[i] + (bx - qx0) * stepX[i];
+      }
       for (int qy = qy0; qy < y1; qy += 2) {
-        if (spans && qy + 1 < backend.height() && bx + kBlockSize <= backend.width()) {
+        if (blockSpans && qy + 1 < backend.height()) {
           // The block's row of four quads as one span of 16 lanes or two of 8.
-          const int64_t dx = (bx - qx0);
-          int64_t e[3];
-          for (int i = 0; i < 3; ++i) e[i] = quadRow[i] + dx * stepX[i];
           const int shift = (qy - by) * kBlockSize;
           if (laneWidth == 16) {
             const uint32_t coverage = spanCoverage<16>(mask, shift);
             if (coverage) {
-              shadeSpan<16>(t, info, offsets16.get(stepX, stepY), e, bx, qy, coverage, in16, backend);
+              shadeSpan<16>(withFlat(in16, flat16), offsets16.get(stepX, stepY), spanRow, bx, qy, coverage,
+                            in16, backend);
             }
           } else {
-            for (int half = 0; half < 2; ++half) {
-              const uint32_t coverage = spanCoverage<8>(mask, shift + 4 * half);
-              if (!coverage) continue;
-              int64_t eh[3];
-              for (int i = 0; i < 3; ++i) eh[i] = e[i] + 4 * half * stepX[i];
-              shadeSpan<8>(t, info, offsets8.get(stepX, stepY), eh, bx + 4 * half, qy, coverage, in8,
+            const uint32_t left = spanCoverage<8>(mask, shift), right = spanCoverage<8>(mask, shift + 4);
+            if (left)
+              shadeSpan<8>(withFlat(in8, flat8), offsets8.get(stepX, stepY), spanRow, bx, qy, left, in8,
+                           backend);
+            if (right) {
+              int64_t e[3];
+              for (int i = 0; i < 3; ++i) e[i] = spanRow[i] + halfStepX[i];
+              shadeSpan<8>(withFlat(in8, flat8), offsets8.get(stepX, stepY), e, bx + 4, qy, right, in8,
                            backend);
             }
           }
-          for (int i = 0; i < 3; ++i) quadRow[i] += 2 * stepY[i];
-          continue;
-        }
-        int64_t e[3] = {quadRow[0], quadRow[1], quadRow[2]};
-        for (int qx = qx0; qx < x1; qx += 2) {
-          const int shift = (qy - by) * kBlockSize + (qx - bx);
-          // Quad lanes (0,0), (1,0), (0,1), (1,1) from the block's bits.
-          const uint32_t coverage =
-              uint32_t((mask >> shift) & 3) | uint32_t(((mask >> (shift + kBlockSize)) & 3) << 2);
-          if (coverage) {
-            FragmentLanes l[3];
-            for (int i = 0; i < 3; ++i) {
-              l[i].set(0, float(e[i]));
-              l[i].set(1, float(e[i] + stepX[i]));
-              l[i].set(2, float(e[i] + stepY[i]));
-              l[i].set(3, float(e[i] + stepX[i] + stepY[i]));
+        } else {
+          int64_t e[3] = {quadRow[0], quadRow[1], quadRow[2]};
+          for (int qx = qx0; qx < x1; qx += 2) {
+            const int shift = (qy - by) * kBlockSize + (qx - bx);
+            // Quad lanes (0,0), (1,0), (0,1), (1,1) from the block's bits.
+            const uint32_t coverage =
+                uint32_t((mask >> shift) & 3) | uint32_t(((mask >> (shift + kBlockSize)) & 3) << 2);
+            if (coverage) {
+              FragmentLanes l[3];
+              for (int i = 0; i < 3; ++i) {
+                l[i].set(0, float(e[i]));
+                l[i].set(1, float(e[i] + stepX[i]));
+                l[i].set(2, float(e[i] + stepY[i]));
+                l[i].set(3, float(e[i] + stepX[i] + stepY[i]));
+              }
+              FragmentLanes z;
+              withFlat(in, flat4)(l, in, z);
+              backend.shadeQuad(qx, qy, coverage, in, z);
             }
-            FragmentLanes z;
-            setup::interpolateTriangle(t, l, info.varyingCount, info.modes, info.flat, in, z);
-            backend.shadeQuad(qx, qy, coverage, in, z);
+            for (int i = 0; i < 3; ++i) e[i] += 2 * stepX[i];
           }
-          for (int i = 0; i < 3; ++i) e[i] += 2 * stepX[i];
         }
-        for (int i = 0; i < 3; ++i) quadRow[i] += 2 * stepY[i];
+        for (int i = 0; i < 3; ++i) quadRow[i] += quadStepY[i], spanRow[i] += quadStepY[i];
       }
       if (useHiZ) {
         backend.trackDepthWrites(nullptr);

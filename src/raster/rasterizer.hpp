@@ -10,6 +10,7 @@
 
 #include "geometry/clip_vertex.hpp"
 #include "output/fragment_backend.hpp"
+#include "setup/interpolation.hpp"
 #include "setup/triangle_setup.hpp"
 
 namespace tessera::raster {
@@ -18,6 +19,9 @@ namespace tessera::raster {
 struct InterpolationInfo {
   int varyingCount = 0;
   const Interpolation* modes = nullptr;
+  // The same modes grouped, made once per draw; the fast rasterizer groups
+  // them itself where this is null.
+  const setup::VaryingGroups* groups = nullptr;
   const float* flat = nullptr;  // the provoking vertex's varyings
   uint32_t primitiveId = 0;
 };

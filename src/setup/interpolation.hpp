@@ -7,6 +7,8 @@
 // screen space.
 #pragma once
 
+#include <cstdint>
+
 #include <tessera/pipeline/shader.hpp>
 
 #include "setup/triangle_setup.hpp"
@@ -21,32 +23,79 @@ inline float depthAt(const TriangleSetup& t, float l1, float l2) {
   return t.z[0] + b1 * (t.z[1] - t.z[0]) + b2 * (t.z[2] - t.z[0]) + t.depthBias;
 }
 
+// A draw's varyings grouped by interpolation mode, once per draw, so that a
+// pixel's interpolation runs no switch over modes.
+struct VaryingGroups {
+  uint8_t smooth[kMaxVaryings], linear[kMaxVaryings], flat[kMaxVaryings];
+  int smoothCount = 0, linearCount = 0, flatCount = 0;
+
+  VaryingGroups(int varyingCount, const Interpolation* modes) {
+    for (int k = 0; k < varyingCount; ++k) {
+      switch (modes[k]) {
+        case Interpolation::Smooth: smooth[smoothCount++] = uint8_t(k); break;
+        case Interpolation::NoPerspective: linear[linearCount++] = uint8_t(k); break;
+        case Interpolation::Flat: flat[flatCount++] = uint8_t(k); break;
+      }
+    }
+  }
+};
+
+// interpolateTriangle split at the triangle: the flat varyings, which are
+// the same at every pixel, are written once per input, and a pixel's step
+// computes the rest. Per lane the operations are interpolateTriangle's.
+class TriangleInterpolator {
+ public:
+  TriangleInterpolator(const TriangleSetup& t, const VaryingGroups& groups) : t_(t), g_(groups) {}
+
+  // The flat varyings: the provoking vertex's values.
+  template <class F> void writeFlat(const float* flat, FragmentInput<F>& in) const {
+    for (int j = 0; j < g_.flatCount; ++j) in.varyings[g_.flat[j]] = F(flat[g_.flat[j]]);
+  }
+
+  // Every other input at the lanes whose edge values are l.
+  template <class F> void operator()(const F l[3], FragmentInput<F>& in, F& z) const {
+    const TriangleSetup& t = t_;
+    const F invArea(t.invArea);
+    const F p0 = l[0] * F(t.invW[0]), p1 = l[1] * F(t.invW[1]), p2 = l[2] * F(t.invW[2]);
+    const F sum = p0 + p1 + p2;
+    // The division only where a perspective-correct varying needs it (it is
+    // the costliest operation here); its value is the same either way.
+    if (g_.smoothCount) {
+      const F invSum = F(1.0f) / sum;
+      for (int j = 0; j < g_.smoothCount; ++j) {
+        const int k = g_.smooth[j];
+        const F a0(t.varyings[0][k]), a1(t.varyings[1][k]), a2(t.varyings[2][k]);
+        in.varyings[k] = (p0 * a0 + p1 * a1 + p2 * a2) * invSum;
+      }
+    }
+    const F b0 = l[0] * invArea, b1 = l[1] * invArea, b2 = l[2] * invArea;
+    for (int j = 0; j < g_.linearCount; ++j) {
+      const int k = g_.linear[j];
+      const F a0(t.varyings[0][k]), a1(t.varyings[1][k]), a2(t.varyings[2][k]);
+      in.varyings[k] = b0 * a0 + b1 * a1 + b2 * a2;
+    }
+    // Relative to vertex 0, so that a triangle of constant depth gets exactly
+    // that depth (the three weights do not sum to exactly 1 in float).
+    const F z0(t.z[0]);
+    z = z0 + b1 * (F(t.z[1]) - z0) + b2 * (F(t.z[2]) - z0) + F(t.depthBias);  // = depthAt per lane
+    in.fragCoord.z = z;
+    in.fragCoord.w = sum * invArea;
+  }
+
+ private:
+  const TriangleSetup& t_;
+  const VaryingGroups& g_;
+};
+
+// The interpolated inputs, window depth and fragCoord.z/w of the lanes whose
+// edge values are l, all at once (the reference path, one quad at a time).
 template <class F>
 void interpolateTriangle(const TriangleSetup& t, const F l[3], int varyingCount, const Interpolation* modes,
                          const float* flat, FragmentInput<F>& in, F& z) {
-  const F invArea(t.invArea);
-  const F p0 = l[0] * F(t.invW[0]), p1 = l[1] * F(t.invW[1]), p2 = l[2] * F(t.invW[2]);
-  const F sum = p0 + p1 + p2;
-  // The division only where a perspective-correct varying needs it (it is
-  // the costliest operation here); its value is the same either way.
-  bool smooth = false;
-  for (int k = 0; k < varyingCount; ++k) smooth = smooth || modes[k] == Interpolation::Smooth;
-  const F invSum = smooth ? F(1.0f) / sum : F(0.0f);
-  const F b0 = l[0] * invArea, b1 = l[1] * invArea, b2 = l[2] * invArea;
-  for (int k = 0; k < varyingCount; ++k) {
-    const F a0(t.varyings[0][k]), a1(t.varyings[1][k]), a2(t.varyings[2][k]);
-    switch (modes[k]) {
-      case Interpolation::Smooth: in.varyings[k] = (p0 * a0 + p1 * a1 + p2 * a2) * invSum; break;
-      case Interpolation::NoPerspective: in.varyings[k] = b0 * a0 + b1 * a1 + b2 * a2; break;
-      case Interpolation::Flat: in.varyings[k] = F(flat[k]); break;
-    }
-  }
-  // Relative to vertex 0, so that a triangle of constant depth gets exactly
-  // that depth (the three weights do not sum to exactly 1 in float).
-  const F z0(t.z[0]);
-  z = z0 + b1 * (F(t.z[1]) - z0) + b2 * (F(t.z[2]) - z0) + F(t.depthBias);  // = depthAt per lane
-  in.fragCoord.z = z;
-  in.fragCoord.w = sum * invArea;
+  const VaryingGroups groups(varyingCount, modes);
+  const TriangleInterpolator interpolator(t, groups);
+  interpolator.writeFlat(flat, in);
+  interpolator(l, in, z);
 }
 
 }  // namespace tessera::setup
