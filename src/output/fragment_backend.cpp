@@ -43,7 +43,7 @@ FragmentBackend::FragmentBackend(const Framebuffer& fb, const PipelineState& sta
   if (ds) samples_ = ds->samples();
   hierarchicalZ_ = hierarchicalZ_ && samples_ == 1;
   spans_ = fast && !stencilActive_ && samples_ == 1;
-  clearedColors_ = std::max(colorTargets_, 2);
+  clearedColors_ = colorTargets_;
   for (int t = 0; t < colorTargets_; ++t) {
     const ColorTarget* c = fb.colors[size_t(t)];
     if (c && c->format() != ColorFormat::RGBA8_UNorm) spans_ = false;
@@ -77,6 +77,7 @@ void FragmentBackend::resolveSpanTargets() {
     s.overAlphaByAlpha = b.srcAlpha == BlendFactor::SrcAlpha;
     s.src1 = readsFactor(b, isSrc1Factor);
     s.constant = readsFactor(b, isConstantFactor);
+    if (s.src1) clearedColors_ = std::max(clearedColors_, 2);
   }
   if (depthStencilActive_) {
     DepthStencilTarget& ds = *fb_.depthStencil;
@@ -293,26 +294,9 @@ void FragmentBackend::shadeSpan(int qx, int qy, uint32_t coverage, FragmentInput
   in.convention = state_.raster.convention;
   z = simd::clamp(z, F(minDepth_), F(maxDepth_));
 
-  auto test = [&](F depth, uint32_t lanes) -> uint32_t {
-    if (!depthStencilActive_) return lanes;
-    uint32_t* const row0 = spanDepth_ + size_t(qy) * size_t(width_) + size_t(qx);
-    uint32_t* const row1 = row0 + width_;
-    const typename L::Words stored = L::gather(row0, row1);
-    const typename L::Words word =
-        spanDepthFloat_ ? span::floatDepthWords<N>(depth) : span::depthWords<N>(*fb_.depthStencil, depth);
-    const uint32_t pass = span::compareWords<N>(state_.depth.compare, word, stored) & lanes;
-    stats_.depthFailed += uint64_t(std::popcount(lanes & ~pass));
-    if (state_.depth.writeEnable && pass) {
-      const typename L::Words written = L::select(pass, word, stored);
-      L::scatter(row0, row1, written);
-      if (tracked_) tracked_->add(span::blockWrites<N>(pass, word, qx, qy));
-    }
-    return pass;
-  };
-
   uint32_t live = coverage;
-  if (earlyTests_) {
-    live = test(z, live);
+  if (earlyTests_ && depthStencilActive_) {
+    live = testSpanDepth<N>(qx, qy, z, live);
     if (!live) return;
   }
 
@@ -342,11 +326,30 @@ void FragmentBackend::shadeSpan(int qx, int qy, uint32_t coverage, FragmentInput
     stats_.fragmentsDiscarded += uint64_t(std::popcount(killed));
     live &= ~killed;
     const F fragDepth = shaders_.table->writesDepth ? simd::clamp(out.depth, F(minDepth_), F(maxDepth_)) : z;
-    live = test(fragDepth, live);
+    if (depthStencilActive_) live = testSpanDepth<N>(qx, qy, fragDepth, live);
   }
   if (!live) return;
   stats_.fragmentsPassed += uint64_t(std::popcount(live));
   writeSpanColors<N>(qx, qy, live, out);
+}
+
+// The span's depth test and write (no stencil on spans): returns the lanes
+// of `lanes` that pass.
+template <int N> uint32_t FragmentBackend::testSpanDepth(int qx, int qy, Float<N> depth, uint32_t lanes) {
+  using L = span::Lanes<N>;
+  uint32_t* const row0 = spanDepth_ + size_t(qy) * size_t(width_) + size_t(qx);
+  uint32_t* const row1 = row0 + width_;
+  const typename L::Words stored = L::gather(row0, row1);
+  const typename L::Words word =
+      spanDepthFloat_ ? span::floatDepthWords<N>(depth) : span::depthWords<N>(*fb_.depthStencil, depth);
+  const uint32_t pass = span::compareWords<N>(state_.depth.compare, word, stored) & lanes;
+  stats_.depthFailed += uint64_t(std::popcount(lanes & ~pass));
+  if (state_.depth.writeEnable && pass) {
+    const typename L::Words written = L::select(pass, word, stored);
+    L::scatter(row0, row1, written);
+    if (tracked_) tracked_->add(span::blockWrites<N>(pass, word, qx, qy));
+  }
+  return pass;
 }
 
 // The span's colour writes: per lane the reference path's conversion, blend

@@ -22,7 +22,10 @@
 
 namespace tessera::output {
 
-class FragmentBackend {
+// Cache-line aligned: each worker of a draw writes its own back end all the time
+// (the spans' shader outputs, the tracked depth writes), and neighbours in a
+// vector would otherwise share the line at their boundary.
+class alignas(64) FragmentBackend {
  public:
   FragmentBackend(const Framebuffer& fb, const PipelineState& state, const ShaderSet& shaders, float minDepth,
                   float maxDepth, PipelineStats& stats, bool fast = false);
@@ -93,6 +96,7 @@ class FragmentBackend {
     uint32_t writeBytes = 0;                                  // the written channels' bytes
   };
   void resolveSpanTargets();
+  template <int N> uint32_t testSpanDepth(int qx, int qy, Float<N> depth, uint32_t lanes);
   template <int N> void writeSpanColors(int qx, int qy, uint32_t live, const FragmentOutput<Float<N>>& out);
 
   const Framebuffer& fb_;
@@ -106,7 +110,7 @@ class FragmentBackend {
   // it can read (a FragmentOutput is 2 KiB at 16 lanes).
   FragmentOutput<Float<8>> out8_;
   FragmentOutput<Float<16>> out16_;
-  int clearedColors_ = 0;
+  int clearedColors_ = 0;  // the colours a span resets: the bound targets', and [1] if a blend reads it
   SpanTarget spanTargets_[kMaxColorTargets];
   int spanTargetCount_ = 0;
   uint32_t* spanDepth_ = nullptr;  // the depth words, width_ per row (spans with a depth test)

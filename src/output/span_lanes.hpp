@@ -10,6 +10,10 @@
 #include <cstdint>
 #include <cstring>
 
+#if defined(__BMI2__)
+#include <immintrin.h>
+#endif
+
 #include <tessera/math/functions.hpp>
 #include <tessera/math/vec.hpp>
 #include <tessera/pipeline/resources.hpp>
@@ -123,19 +127,46 @@ template <int N> uint32_t compareWords(CompareOp op, typename Lanes<N>::Words a,
 // at (qx, qy): their range and their pixels in the 8x8 block.
 template <int N> BlockDepthWrites blockWrites(uint32_t bits, typename Lanes<N>::Words words, int qx, int qy) {
   using L = Lanes<N>;
-  const typename L::Words lo = L::select(bits, words, typename L::Words{} + ~0u);
-  const typename L::Words hi = L::select(bits, words, typename L::Words{});
+  using Row = typename L::Row;
+  // The lanes' least and greatest words, halving the vector at each step.
+  typename L::Words lo = L::select(bits, words, typename L::Words{} + ~0u);
+  typename L::Words hi = L::select(bits, words, typename L::Words{});
+  Row lo8, hi8;
+  if constexpr (N == 16) {
+    const Row a = __builtin_shufflevector(lo, lo, 0, 1, 2, 3, 4, 5, 6, 7);
+    const Row b = __builtin_shufflevector(lo, lo, 8, 9, 10, 11, 12, 13, 14, 15);
+    const Row c = __builtin_shufflevector(hi, hi, 0, 1, 2, 3, 4, 5, 6, 7);
+    const Row d = __builtin_shufflevector(hi, hi, 8, 9, 10, 11, 12, 13, 14, 15);
+    lo8 = a < b ? a : b;
+    hi8 = c > d ? c : d;
+  } else {
+    lo8 = __builtin_shufflevector(lo, lo, 0, 1, 2, 3);
+    const Row b = __builtin_shufflevector(lo, lo, 4, 5, 6, 7);
+    lo8 = lo8 < b ? lo8 : b;
+    hi8 = __builtin_shufflevector(hi, hi, 0, 1, 2, 3);
+    const Row d = __builtin_shufflevector(hi, hi, 4, 5, 6, 7);
+    hi8 = hi8 > d ? hi8 : d;
+  }
   BlockDepthWrites w;
-  for (int i = 0; i < N; ++i) {
-    w.lo = std::min(w.lo, lo[i]);
-    w.hi = std::max(w.hi, hi[i]);
+  for (int i = 0; i < N / 2; ++i) {
+    w.lo = std::min(w.lo, lo8[i]);
+    w.hi = std::max(w.hi, hi8[i]);
   }
   // Quad q's lanes 4q, 4q + 1 (top row) and 4q + 2, 4q + 3 (bottom row).
-  const int shift = (qy % kBlockSize) * kBlockSize + qx % kBlockSize;
+  constexpr uint32_t kTop = N == 8 ? 0x33u : 0x3333u, kBottom = kTop << 2;
+  uint32_t top, bottom;
+#if defined(__BMI2__)
+  top = _pext_u32(bits, kTop);
+  bottom = _pext_u32(bits, kBottom);
+#else
+  top = bottom = 0;
   for (int q = 0; q < N / 4; ++q) {
-    const uint64_t top = (bits >> (4 * q)) & 3u, bottom = (bits >> (4 * q + 2)) & 3u;
-    w.pixels |= (top | bottom << kBlockSize) << (shift + 2 * q);
+    top |= ((bits >> (4 * q)) & 3u) << (2 * q);
+    bottom |= ((bits >> (4 * q + 2)) & 3u) << (2 * q);
   }
+#endif
+  const int shift = (qy % kBlockSize) * kBlockSize + qx % kBlockSize;
+  w.pixels = (uint64_t(top) | uint64_t(bottom) << kBlockSize) << shift;
   return w;
 }
 

@@ -1,5 +1,6 @@
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include <tessera/core/error.hpp>
@@ -12,6 +13,16 @@ bool isValidSampleCount(int samples) {
 }
 
 namespace {
+// n copies of `word` from p: eight words per store (a clear's rows are
+// tile-wide, 64 words; a plain loop of 32-bit stores is not vectorised at -O2).
+void fillWords(uint32_t* p, size_t n, uint32_t word) {
+  using Words8 [[gnu::vector_size(32)]] = uint32_t;
+  const Words8 v = Words8{} + word;
+  size_t i = 0;
+  for (; i + 8 <= n; i += 8) std::memcpy(p + i, &v, sizeof(v));
+  for (; i < n; ++i) p[i] = word;
+}
+
 void checkSamples(const char* what, int samples) {
   if (!isValidSampleCount(samples)) {
     throw Error(ErrorCode::InvalidArgument, std::string(what) + ": " + std::to_string(samples) +
@@ -114,7 +125,7 @@ void ColorTarget::fillTile(size_t i) const {
       if (bpp == 4) {
         uint32_t word;
         std::memcpy(&word, clearPixel_.data(), 4);
-        std::fill_n(reinterpret_cast<uint32_t*>(row) + r.x0, r.x1 - r.x0, word);
+        fillWords(reinterpret_cast<uint32_t*>(row) + r.x0, size_t(r.x1 - r.x0), word);
       } else {
         for (int x = r.x0; x < r.x1; ++x) std::memcpy(row + size_t(x) * bpp, clearPixel_.data(), bpp);
       }
@@ -267,7 +278,7 @@ void DepthStencilTarget::fillTile(size_t i) const {
   for (int s = 0; s < samples_; ++s) {
     for (int y = r.y0; y < r.y1; ++y) {
       const size_t row = (size_t(s) * size_t(height_) + size_t(y)) * size_t(width_);
-      std::fill_n(depth_.data() + row + r.x0, r.x1 - r.x0, clearWord_);
+      fillWords(depth_.data() + row + r.x0, size_t(r.x1 - r.x0), clearWord_);
       if (!stencil_.empty()) std::memset(stencil_.data() + row + r.x0, clearStencil_, size_t(r.x1 - r.x0));
     }
   }

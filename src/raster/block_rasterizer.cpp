@@ -21,7 +21,7 @@ namespace tessera::raster {
 namespace {
 
 using output::kBlockSize;
-using Int64x8 = simd::detail::VectorOf<int64_t, 8>;
+using Int64x4 = simd::detail::VectorOf<int64_t, 4>;
 
 // The triangle's window depth range as depth words, widened by more than the
 // rounding error of interpolateTriangle, so that every fragment's word lies
@@ -48,6 +48,30 @@ template <int N> Float<N> edgeToFloat(simd::detail::VectorOf<int64_t, N> e) {
   std::memcpy(&d, &biased, sizeof(d));
   d = d - 6755399441055744.0;
   return Float<N>::fromVector(__builtin_convertvector(d, typename Float<N>::Vec));
+}
+
+// An edge function's values at a block row's 8 pixels, as two halves of 4
+// (AVX2 compares int64 lanes 4 at a time; GCC scalarises a compare of 8).
+struct EdgeRow {
+  Int64x4 left, right;
+  EdgeRow& operator+=(int64_t step) {
+    left += step;
+    right += step;
+    return *this;
+  }
+};
+
+// Bit k set where pixel k of the row has E > bound for all three edges.
+uint32_t rowCoverage(const EdgeRow e[3], const int64_t bound[3]) {
+  const Int64x4 left = (e[0].left > bound[0]) & (e[1].left > bound[1]) & (e[2].left > bound[2]);
+  const Int64x4 right = (e[0].right > bound[0]) & (e[1].right > bound[1]) & (e[2].right > bound[2]);
+#if defined(__AVX__)
+  return uint32_t(_mm256_movemask_pd(__m256d(left))) | uint32_t(_mm256_movemask_pd(__m256d(right))) << 4;
+#else
+  uint32_t bits = 0;
+  for (int k = 0; k < 4; ++k) bits |= uint32_t(left[k] & 1) << k | uint32_t(right[k] & 1) << (k + 4);
+  return bits;
+#endif
 }
 
 // Edge values of a span's N lanes relative to its top-left pixel centre.
@@ -112,10 +136,13 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
     minInside[i] = t.minInside(i);  // covered: E_i >= minInside[i] (the top-left rule)
   }
   // Edge values of pixels 0..7 of a block row relative to its first pixel.
-  Int64x8 rowSteps[3];
+  EdgeRow rowSteps[3];
   for (int i = 0; i < 3; ++i) {
-    for (int k = 0; k < kBlockSize; ++k) rowSteps[i][k] = k * stepX[i];
+    for (int k = 0; k < 4; ++k) rowSteps[i].left[k] = k * stepX[i], rowSteps[i].right[k] = (k + 4) * stepX[i];
   }
+  // Covered: E_i >= minInside[i], that is E_i > minInside[i] - 1 (AVX2 has no int64 >=).
+  int64_t coverBound[3];
+  for (int i = 0; i < 3; ++i) coverBound[i] = minInside[i] - 1;
   auto edgeAt = [&](int i, int px, int py) {
     return t.edge(i, int64_t(px) * kSubpixelOne + kHalf, int64_t(py) * kSubpixelOne + kHalf);
   };
@@ -191,14 +218,10 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
       } else {
         // A block row's 8 pixels at once: the same exact int64 values, compared lane-wise.
         const uint64_t rowMask = ((1ull << (x1 - x0)) - 1) << (x0 - bx);
-        Int64x8 rowStart[3];
-        for (int i = 0; i < 3; ++i) rowStart[i] = rowSteps[i] + edgeAt(i, bx, y0);
+        EdgeRow rowStart[3];
+        for (int i = 0; i < 3; ++i) rowStart[i] = rowSteps[i], rowStart[i] += edgeAt(i, bx, y0);
         for (int y = y0; y < y1; ++y) {
-          const Int64x8 inside =
-              (rowStart[0] >= minInside[0]) & (rowStart[1] >= minInside[1]) & (rowStart[2] >= minInside[2]);
-          uint64_t bits = 0;
-          for (int k = 0; k < kBlockSize; ++k) bits |= uint64_t(inside[k] & 1) << k;
-          mask |= (bits & rowMask) << ((y - by) * kBlockSize);
+          mask |= (rowCoverage(rowStart, coverBound) & rowMask) << ((y - by) * kBlockSize);
           for (int i = 0; i < 3; ++i) rowStart[i] += stepY[i];
         }
       }

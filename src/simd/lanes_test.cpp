@@ -46,6 +46,20 @@ TEST(Lanes, EveryWidthComputesTheScalarBitsPerLane) {
   expectLanewiseEqualsScalar<16>();
 }
 
+// A broadcast keeps the scalar's bits: -0 stays -0 (1 / -0 is -inf), NaN stays NaN.
+template <int N> void expectBroadcastKeepsBits() {
+  for (const float s : kEdgeInputs) {
+    const Float<N> f(s);
+    for (int i = 0; i < N; ++i) EXPECT_EQ(std::bit_cast<uint32_t>(f[i]), std::bit_cast<uint32_t>(s)) << s;
+  }
+}
+TEST(Lanes, BroadcastKeepsTheScalarsBits) {
+  expectBroadcastKeepsBits<1>();
+  expectBroadcastKeepsBits<4>();
+  expectBroadcastKeepsBits<8>();
+  expectBroadcastKeepsBits<16>();
+}
+
 TEST(Lanes, MinMaxWithNaNReturnTheSecondOperand) {
   const Float<4> nan(kNaN), one(1.0f);
   EXPECT_EQ(min(nan, one)[0], 1.0f);

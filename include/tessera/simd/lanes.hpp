@@ -66,7 +66,10 @@ template <int N> struct Float {
   Vec v;
 
   Float() : v(Vec{}) {}
-  Float(float s) : v(Vec{} + s) {}  // NOLINT: broadcasting a scalar is the common case
+  // Broadcasting a scalar is the common case. s - 0 is s for every float,
+  // -0 and NaN included, so the compiler drops the subtraction (0 + s would
+  // turn -0 into +0, and cost an add per broadcast).
+  Float(float s) : v(s - Vec{}) {}  // NOLINT
   static Float fromVector(Vec x) {
     Float f;
     f.v = x;
