@@ -153,11 +153,11 @@ template <int N> BlockDepthWrites blockWrites(uint32_t bits, typename Lanes<N>::
     w.hi = std::max(w.hi, hi8[i]);
   }
   // Quad q's lanes 4q, 4q + 1 (top row) and 4q + 2, 4q + 3 (bottom row).
-  constexpr uint32_t kTop = N == 8 ? 0x33u : 0x3333u, kBottom = kTop << 2;
   uint32_t top, bottom;
 #if defined(__BMI2__)
+  constexpr uint32_t kTop = N == 8 ? 0x33u : 0x3333u;
   top = _pext_u32(bits, kTop);
-  bottom = _pext_u32(bits, kBottom);
+  bottom = _pext_u32(bits, kTop << 2);
 #else
   top = bottom = 0;
   for (int q = 0; q < N / 4; ++q) {
