@@ -132,6 +132,84 @@ TEST(ValidationTest, IndexedDrawPastTheEndOfTheIndexBufferThrowsOutOfRange) {
       ErrorCode::OutOfRange, {"index"}, "6 indices after an 8-byte offset");
 }
 
+// Index lists long enough for the eight-at-a-time range scan, in each type: a
+// restart index among them is left out of the range (and without restart it is
+// an index past the end), the greatest index decides the range wherever it
+// lies, and a negative vertex number is reported at its position.
+TEST(ValidationTest, LongIndexListsOfEveryTypeAreRangeChecked) {
+  for (const IndexType type : {IndexType::UInt8, IndexType::UInt16, IndexType::UInt32}) {
+    const uint32_t restart = type == IndexType::UInt8    ? 0xffu
+                             : type == IndexType::UInt16 ? 0xffffu
+                                                         : 0xffffffffu;
+    const size_t size = type == IndexType::UInt8 ? 1 : type == IndexType::UInt16 ? 2 : 4;
+    auto bytes = [&](const std::vector<uint32_t>& indices) {
+      std::vector<std::byte> b;
+      for (const uint32_t i : indices) {
+        const auto* p = reinterpret_cast<const std::byte*>(&i);
+        b.insert(b.end(), p, p + size);  // little endian
+      }
+      return Buffer::from(b);
+    };
+    // 27 indices: triangles of the quad's 6 vertices, a restart in the middle of a group of eight.
+    std::vector<uint32_t> list;
+    for (int i = 0; i < 24; ++i) list.push_back(uint32_t(i % 6));
+    list.insert(list.begin() + 10, restart);
+    list.insert(list.begin() + 11, {1, 2});
+    const std::string what = "index type " + std::to_string(int(type));
+    {
+      Fixture f;
+      const Buffer b = bytes(list);
+      f.inputs.indexBuffer = &b;
+      f.inputs.indexType = type;
+      f.state.primitiveRestart = true;
+      f.args.indexed = true;
+      f.args.count = uint32_t(list.size());
+      EXPECT_NO_THROW(f.draw()) << what;
+      EXPECT_EQ(test::red8(f.color, 5, 5), 255) << what;
+    }
+    expectDrawError(
+        [&](Fixture& f) {
+          static Buffer b;
+          b = bytes(list);
+          f.inputs.indexBuffer = &b;
+          f.inputs.indexType = type;
+          f.args.indexed = true;
+          f.args.count = uint32_t(list.size());
+        },
+        ErrorCode::OutOfRange, {"buffer"}, what + ": the restart index as a vertex");
+    for (const size_t at : {size_t(3), size_t(17), size_t(25)}) {
+      std::vector<uint32_t> bad = list;
+      bad[at] = 6;  // one past the last vertex
+      expectDrawError(
+          [&](Fixture& f) {
+            static Buffer b;
+            b = bytes(bad);
+            f.inputs.indexBuffer = &b;
+            f.inputs.indexType = type;
+            f.state.primitiveRestart = true;
+            f.args.indexed = true;
+            f.args.count = uint32_t(bad.size());
+          },
+          ErrorCode::OutOfRange, {"buffer"}, what + ": index 6 at " + std::to_string(at));
+    }
+    std::vector<uint32_t> low = list;
+    for (uint32_t& i : low) i = i == restart ? i : i + 2;
+    low[19] = 1;  // 1 - 2: negative
+    expectDrawError(
+        [&](Fixture& f) {
+          static Buffer b;
+          b = bytes(low);
+          f.inputs.indexBuffer = &b;
+          f.inputs.indexType = type;
+          f.state.primitiveRestart = true;
+          f.args.indexed = true;
+          f.args.count = uint32_t(low.size());
+          f.args.baseVertex = -2;
+        },
+        ErrorCode::OutOfRange, {"index 1 at position 19", "baseVertex -2"}, what + ": negative vertex");
+  }
+}
+
 TEST(ValidationTest, IndexThatReadsAVertexPastTheEndOfItsBufferThrowsOutOfRange) {
   static const Buffer bad = Buffer::from(std::vector<uint32_t>{0, 1, 2, 3, 4, 6});
   expectDrawError(

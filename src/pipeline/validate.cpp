@@ -5,10 +5,52 @@
 #include <string>
 
 #include <tessera/core/error.hpp>
+#include <tessera/simd/lanes.hpp>
 
 namespace tessera::pipeline {
 
 namespace {
+
+// The least and greatest of n indices, restart indices left out (lo > hi
+// when there are none), eight at a time: a draw of a million triangles has
+// three million.
+struct IndexRange {
+  uint32_t lo = UINT32_MAX, hi = 0;
+};
+template <class Index>
+IndexRange indexRangeOf(const std::byte* p, uint64_t n, bool skipRestart, uint32_t restart) {
+  using Words = simd::detail::VectorOf<uint32_t, 8>;
+  using Indices = simd::detail::VectorOf<Index, 8>;
+  Words lo = Words{} + UINT32_MAX, hi = Words{};
+  const Words restartWords = Words{} + restart;
+  uint64_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    Indices raw;
+    std::memcpy(&raw, p + i * sizeof(Index), sizeof(raw));
+    const Words v = __builtin_convertvector(raw, Words);
+    const Words keep = skipRestart ? Words(v != restartWords) : Words{} + UINT32_MAX;
+    lo = (v < lo) & keep ? v : lo;
+    hi = (v > hi) & keep ? v : hi;
+  }
+  IndexRange r;
+  for (int k = 0; k < 8; ++k) r.lo = std::min(r.lo, lo[k]), r.hi = std::max(r.hi, hi[k]);
+  for (; i < n; ++i) {
+    Index x;
+    std::memcpy(&x, p + i * sizeof(Index), sizeof(x));
+    if (skipRestart && uint32_t(x) == restart) continue;
+    r.lo = std::min(r.lo, uint32_t(x));
+    r.hi = std::max(r.hi, uint32_t(x));
+  }
+  return r;
+}
+IndexRange indexRange(const std::byte* p, IndexType type, uint64_t n, bool skipRestart, uint32_t restart) {
+  switch (type) {
+    case IndexType::UInt8: return indexRangeOf<uint8_t>(p, n, skipRestart, restart);
+    case IndexType::UInt16: return indexRangeOf<uint16_t>(p, n, skipRestart, restart);
+    case IndexType::UInt32: return indexRangeOf<uint32_t>(p, n, skipRestart, restart);
+  }
+  return {};
+}
 [[noreturn]] void fail(ErrorCode code, const std::string& message) { throw Error(code, message); }
 
 template <class E> void checkEnum(const char* field, E value, E last) {
@@ -239,17 +281,27 @@ DrawExtent validateDraw(const Framebuffer& fb, const PipelineState& state, const
                                       std::to_string(inputs.indexBuffer->size()) + " bytes");
     }
     const uint32_t restart = restartIndex(inputs.indexType);
-    for (uint64_t i = args.first; i < uint64_t(args.first) + args.count; ++i) {
-      const uint32_t index = readIndex(inputs, i);
-      if (state.primitiveRestart && index == restart) continue;
-      const int64_t v = int64_t(index) + args.baseVertex;
-      if (v < 0 || v > int64_t(UINT32_MAX)) {
-        fail(ErrorCode::OutOfRange, "DrawArgs: index " + std::to_string(index) + " at position " +
-                                        std::to_string(i) + " plus baseVertex " +
-                                        std::to_string(args.baseVertex) + " is not a valid vertex number");
+    const std::byte* indices = inputs.indexBuffer->bytes().data() + inputs.indexOffset + args.first * isz;
+    const IndexRange range =
+        indexRange(indices, inputs.indexType, args.count, state.primitiveRestart, restart);
+    if (range.lo <= range.hi) {
+      // Adding baseVertex keeps the order, so the least and greatest
+      // vertex numbers come from the least and greatest indices.
+      lo = int64_t(range.lo) + args.baseVertex;
+      hi = int64_t(range.hi) + args.baseVertex;
+      if (lo < 0 || hi > int64_t(UINT32_MAX)) {
+        // The first index that gives no vertex number, for the message.
+        for (uint64_t i = args.first; i < uint64_t(args.first) + args.count; ++i) {
+          const uint32_t index = readIndex(inputs, i);
+          if (state.primitiveRestart && index == restart) continue;
+          const int64_t v = int64_t(index) + args.baseVertex;
+          if (v < 0 || v > int64_t(UINT32_MAX)) {
+            fail(ErrorCode::OutOfRange,
+                 "DrawArgs: index " + std::to_string(index) + " at position " + std::to_string(i) +
+                     " plus baseVertex " + std::to_string(args.baseVertex) + " is not a valid vertex number");
+          }
+        }
       }
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
     }
   } else {
     lo = int64_t(args.first);  // baseVertex applies to indexed draws only
