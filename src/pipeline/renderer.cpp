@@ -61,8 +61,8 @@ setup::PixelRect drawRect(const PipelineState& s, const Viewport& vp, int width,
 // that interpolation reads from elsewhere in the single-threaded path.
 struct BinnedTriangle {
   setup::TriangleSetup setup;
-  std::array<float, kMaxVaryings> flat;
   uint32_t primitiveId;
+  std::array<float, kMaxVaryings> flat;  // the first varyingCount are set
 };
 
 bool isTriangleTopology(Topology t) {

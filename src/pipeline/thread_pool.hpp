@@ -1,7 +1,18 @@
 // A fixed set of worker threads that run parallel loops. The calling thread
 // takes part as worker 0, so a pool of N threads starts N - 1 of its own.
+//
+// A draw runs many short parallel loops (a million-triangle draw has hundreds
+// of set-up windows and tile batches, each a few hundred microseconds), with
+// short serial steps between them. Waking a sleeping thread costs tens of
+// microseconds (more in a virtual machine), long enough for the caller to run
+// a whole loop alone. So a worker that finishes a loop first spins a while on
+// the job counter before it sleeps, and the caller spins a while for the last
+// items before it sleeps; neither spins when the pool has more threads than
+// the machine has cores (a spinning thread would then take a core from one
+// with work).
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -29,16 +40,22 @@ class ThreadPool {
  private:
   void workerLoop(int worker);
   void runItems(int worker);
+  // Spins for up to the spin time while `waiting()` holds; whether it stopped holding.
+  template <class Waiting> bool spinWhile(Waiting&& waiting) const;
 
   std::vector<std::thread> workers_;
+  bool spin_ = false;  // the threads fit the machine's cores
   std::mutex mutex_;
   std::condition_variable wake_, done_;
   const std::function<void(uint32_t, int)>* job_ = nullptr;
   uint32_t jobSize_ = 0;
-  uint32_t next_ = 0;        // next item to hand out (under mutex_)
-  int busy_ = 0;             // workers inside the current job
-  uint64_t generation_ = 0;  // counts jobs, so a worker runs each job once
-  bool stop_ = false;
+  uint32_t next_ = 0;  // next item to hand out (under mutex_)
+  int sleepers_ = 0;   // workers waiting on wake_ (under mutex_)
+  // Counts jobs, so a worker runs each job once; written under mutex_, read
+  // without it by spinning workers.
+  std::atomic<uint64_t> generation_{0};
+  std::atomic<int> busy_{0};  // workers inside the current job
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace tessera::pipeline

@@ -64,14 +64,14 @@ class TriangleInterpolator {
       const F invSum = F(1.0f) / sum;
       for (int j = 0; j < g_.smoothCount; ++j) {
         const int k = g_.smooth[j];
-        const F a0(t.varyings[0][k]), a1(t.varyings[1][k]), a2(t.varyings[2][k]);
+        const F a0(t.varyings[k][0]), a1(t.varyings[k][1]), a2(t.varyings[k][2]);
         in.varyings[k] = (p0 * a0 + p1 * a1 + p2 * a2) * invSum;
       }
     }
     const F b0 = l[0] * invArea, b1 = l[1] * invArea, b2 = l[2] * invArea;
     for (int j = 0; j < g_.linearCount; ++j) {
       const int k = g_.linear[j];
-      const F a0(t.varyings[0][k]), a1(t.varyings[1][k]), a2(t.varyings[2][k]);
+      const F a0(t.varyings[k][0]), a1(t.varyings[k][1]), a2(t.varyings[k][2]);
       in.varyings[k] = b0 * a0 + b1 * a1 + b2 * a2;
     }
     // Relative to vertex 0, so that a triangle of constant depth gets exactly

@@ -94,7 +94,7 @@ SetupResult setupTriangle(const TriangleSetupContext& ctx, const float* const v[
     t.z[i] = w[s].z;
     t.invW[i] = w[s].invW;
     const float* src = v[s] + 4;
-    for (int k = 0; k < ctx.varyingCount; ++k) t.varyings[i][k] = src[k];
+    for (int k = 0; k < ctx.varyingCount; ++k) t.varyings[size_t(k)][i] = src[k];
   }
   t.area2 = counterClockwise ? -area2 : area2;
   t.invArea = 1.0f / float(t.area2);

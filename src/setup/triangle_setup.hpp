@@ -38,11 +38,15 @@ struct TriangleSetup {
   bool topLeft[3];     // edge i is a top or left edge
   float z[3];          // window depth
   float invW[3];       // 1 / clip w
-  std::array<std::array<float, kMaxVaryings>, 3> varyings;
-  float invArea;    // 1 / float(area2)
-  float depthBias;  // polygon offset, added to the interpolated depth
+  float invArea;       // 1 / float(area2)
+  float depthBias;     // polygon offset, added to the interpolated depth
   bool frontFacing;
   PixelRect bounds;  // pixels whose centres (or samples) may be inside, clipped to the scissor
+  // varyings[k][i]: varying k at vertex i. Last, and the three vertices'
+  // values of a varying side by side, so that a triangle with few varyings
+  // touches few cache lines: a million-triangle draw writes and reads every
+  // set-up triangle once, and the bytes moved limit its set-up.
+  std::array<std::array<float, 3>, kMaxVaryings> varyings;
 
   // E_i at the fixed-point point (px, py).
   int64_t edge(int i, int64_t px, int64_t py) const {
