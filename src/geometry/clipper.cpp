@@ -19,13 +19,17 @@ float ClipPlanes::distance(int plane, const float* v, bool guard) const {
 }
 
 namespace {
+// distance() for the six frustum planes, spelt out: called for every shaded
+// vertex twice, a call and a switch per plane cost more than the planes.
 uint32_t codeFor(const ClipPlanes& cp, const float* v, bool guard) {
-  uint32_t code = 0;
+  const float x = v[0], y = v[1], z = v[2], w = v[3];
+  const float gx = guard ? cp.guardX : 1.0f, gy = guard ? cp.guardY : 1.0f;
   // `!(d >= 0)` so that NaN counts as outside.
-  for (int p = 0; p < 4; ++p) code |= uint32_t(!(cp.distance(p, v, guard) >= 0.0f)) << p;
+  uint32_t code = uint32_t(!(gx * w + x >= 0.0f)) | uint32_t(!(gx * w - x >= 0.0f)) << 1 |
+                  uint32_t(!(gy * w + y >= 0.0f)) << 2 | uint32_t(!(gy * w - y >= 0.0f)) << 3;
   if (cp.clipDepth) {
-    code |= uint32_t(!(cp.distance(4, v, guard) >= 0.0f)) << 4;
-    code |= uint32_t(!(cp.distance(5, v, guard) >= 0.0f)) << 5;
+    code |= uint32_t(!((cp.zeroToOneDepth ? z : z + w) >= 0.0f)) << 4;
+    code |= uint32_t(!(w - z >= 0.0f)) << 5;
   }
   for (uint32_t m = cp.userMask; m != 0; m &= m - 1) {
     const int i = __builtin_ctz(m);
