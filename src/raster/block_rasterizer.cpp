@@ -83,9 +83,15 @@ template <int N> struct SpanOffsets {
   bool ready = false;
   const SpanOffsets& get(const int64_t stepX[3], const int64_t stepY[3]) {
     if (!ready) {
+      // Lane k is pixel (2 (k / 4) + (k & 1), (k >> 1) & 1): a quad's four
+      // offsets, then each next quad two pixels on (adds: int64 lane
+      // multiplies are not AVX2 instructions).
       for (int i = 0; i < 3; ++i) {
-        for (int k = 0; k < N; ++k)
-          edge[i][k] = (2 * (k / 4) + (k & 1)) * stepX[i] + ((k >> 1) & 1) * stepY[i];
+        const int64_t quad[4] = {0, stepX[i], stepY[i], stepX[i] + stepY[i]};
+        int64_t across = 0;
+        for (int q = 0; q < N / 4; ++q, across += 2 * stepX[i]) {
+          for (int k = 0; k < 4; ++k) edge[i][4 * q + k] = across + quad[k];
+        }
       }
       ready = true;
     }
@@ -138,7 +144,9 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
   // Edge values of pixels 0..7 of a block row relative to its first pixel.
   EdgeRow rowSteps[3];
   for (int i = 0; i < 3; ++i) {
-    for (int k = 0; k < 4; ++k) rowSteps[i].left[k] = k * stepX[i], rowSteps[i].right[k] = (k + 4) * stepX[i];
+    const int64_t s = stepX[i], s2 = s + s;
+    rowSteps[i].left = Int64x4{0, s, s2, s2 + s};
+    rowSteps[i].right = rowSteps[i].left + (s2 + s2);
   }
   // Covered: E_i >= minInside[i], that is E_i > minInside[i] - 1 (AVX2 has no int64 >=).
   int64_t coverBound[3];
