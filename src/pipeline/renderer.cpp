@@ -5,6 +5,7 @@
 // batches binned to tiles that render one after another or in parallel.
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -125,6 +126,7 @@ template <class T> struct alignas(64) PerThread { T value{}; };
 constexpr size_t kSetupWindow = 4096;    // triangles the parallel front end sets up at once
 constexpr uint32_t kSetupParts = 16;     // in this many parts (any thread count gives the same result)
 constexpr uint32_t kVertexChunk = 2048;  // vertices per parallel vertex-shading task
+constexpr uint32_t kIndexChunk = 65536;  // indices per parallel marking task
 
 // Everything one draw needs, set up once.
 // The pending fast clears a draw applies tile by tile, just before it renders
@@ -296,19 +298,31 @@ class DrawContext {
     }
     const std::byte* base = inputs_.indexBuffer->bytes().data() + inputs_.indexOffset;
     const uint64_t first = uint64_t(args_.first) + begin;
-    auto mark = [&](auto index) {
+    // In chunks spread over the threads: a million-triangle draw has 3 M
+    // indices. Chunks mark shared vertices alike, as relaxed atomic stores of
+    // the same value (plain byte stores on x86-64).
+    auto mark = [&](auto index, uint32_t from, uint32_t to) {
       using Index = decltype(index);
-      for (uint32_t i = 0; i < count; ++i) {
+      for (uint32_t i = from; i < to; ++i) {
         Index v;
         std::memcpy(&v, base + (first + i) * sizeof(Index), sizeof(Index));
         const uint32_t vertex = uint32_t(int64_t(v) + args_.baseVertex);
-        state[vertex - extent_.minVertex] = kNeeded;
+        std::atomic_ref<uint8_t>(state[vertex - extent_.minVertex]).store(kNeeded, std::memory_order_relaxed);
       }
     };
-    switch (inputs_.indexType) {
-      case IndexType::UInt8: mark(uint8_t{}); break;
-      case IndexType::UInt16: mark(uint16_t{}); break;
-      case IndexType::UInt32: mark(uint32_t{}); break;
+    auto markChunk = [&](uint32_t chunk, int) {
+      const uint32_t from = chunk * kIndexChunk, to = std::min(count, from + kIndexChunk);
+      switch (inputs_.indexType) {
+        case IndexType::UInt8: mark(uint8_t{}, from, to); break;
+        case IndexType::UInt16: mark(uint16_t{}, from, to); break;
+        case IndexType::UInt32: mark(uint32_t{}, from, to); break;
+      }
+    };
+    const uint32_t chunks = (count + kIndexChunk - 1) / kIndexChunk;
+    if (vertexPool_) {
+      vertexPool_->parallelFor(chunks, markChunk);
+    } else {
+      for (uint32_t chunk = 0; chunk < chunks; ++chunk) markChunk(chunk, 0);
     }
   }
 
