@@ -379,6 +379,16 @@ TEST(FastPath, W1RejectsTheHiddenQuadsByBlocks) {
   }
 }
 
+// Without TESSERA_LANES: 16 lanes where a Float<16> is one register (an AVX-512 build), else 8.
+TEST(FastPath, DefaultLaneWidthFollowsTheBuildsRegisters) {
+  unsetenv("TESSERA_LANES");
+#if defined(__AVX512F__)
+  EXPECT_EQ(Renderer(1).laneWidth(), 16);
+#else
+  EXPECT_EQ(Renderer(1).laneWidth(), 8);
+#endif
+}
+
 TEST(FastPath, BadLaneWidthsAreRefused) {
   Renderer r(1);
   EXPECT_THROW(r.setLaneWidth(5), Error);

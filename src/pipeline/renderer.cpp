@@ -815,6 +815,15 @@ Renderer::Renderer(int threads) {
                 "-DTESSERA_ARCH=x86-64 for older CPUs");
   }
 #endif
+#if defined(__AVX512F__)
+  if (!__builtin_cpu_supports("avx512f") || !__builtin_cpu_supports("avx512bw") ||
+      !__builtin_cpu_supports("avx512dq") || !__builtin_cpu_supports("avx512vl")) {
+    throw Error(ErrorCode::Unsupported,
+                "this build of tessera needs a CPU with AVX-512 (x86-64-v4); rebuild with "
+                "-DTESSERA_ARCH=x86-64-v3 for CPUs with AVX2 only");
+  }
+  laneWidth_ = 16;  // a Float<16> is one AVX-512 register
+#endif
   setThreadCount(threads);
   if (const char* env = std::getenv("TESSERA_PATH"); env && *env) {
     const std::string value = env;

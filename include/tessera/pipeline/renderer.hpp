@@ -70,8 +70,9 @@ class Renderer {
   // Lanes the fast path's fragment stages run at once: 4 (one 2x2 quad), 8 or
   // 16 (two or four quads side by side). The image is the same bits at every
   // width; throws Error(InvalidArgument) for other values. The default is
-  // TESSERA_LANES when set, else 8 (16 lanes are two AVX2 registers per value and
-  // slower in an x86-64-v3 build).
+  // TESSERA_LANES when set, else 16 in a build for AVX-512 (TESSERA_ARCH
+  // x86-64-v4: a Float<16> is one register) and 8 otherwise (16 lanes are two
+  // AVX2 registers per value and slower in an x86-64-v3 build).
   int laneWidth() const { return laneWidth_; }
   void setLaneWidth(int lanes);
 

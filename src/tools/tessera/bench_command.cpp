@@ -186,7 +186,9 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
                   "W4's sphere as STACKSxSLICES, 2 triangles per cell (default 512x1024: 1M triangles)");
   cmd->add_option("--path", options->path, "Renderer path: fast (default) or reference (TESSERA_PATH)")
       ->check(CLI::IsMember({"fast", "reference"}));
-  cmd->add_option("--lanes", options->lanes, "Fast-path lane width: 4, 8 or 16 (default 8, TESSERA_LANES)")
+  cmd->add_option("--lanes", options->lanes,
+                  "Fast-path lane width: 4, 8 or 16 (default TESSERA_LANES, else 16 in an AVX-512 build and "
+                  "8 otherwise)")
       ->check(CLI::IsMember({4, 8, 16}));
   cmd->callback([options, &exitCode] { exitCode = runBench(*options); });
 }
