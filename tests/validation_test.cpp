@@ -167,46 +167,32 @@ TEST(ValidationTest, LongIndexListsOfEveryTypeAreRangeChecked) {
       EXPECT_NO_THROW(f.draw()) << what;
       EXPECT_EQ(test::red8(f.color, 5, 5), 255) << what;
     }
-    expectDrawError(
-        [&](Fixture& f) {
-          static Buffer b;
-          b = bytes(list);
-          f.inputs.indexBuffer = &b;
-          f.inputs.indexType = type;
-          f.args.indexed = true;
-          f.args.count = uint32_t(list.size());
-        },
-        ErrorCode::OutOfRange, {"buffer"}, what + ": the restart index as a vertex");
+    // Breaks the fixture into an indexed draw of `indices` (the buffer outlives the draw).
+    Buffer indexBuffer;
+    auto indexed = [&](const std::vector<uint32_t>& indices, bool restartOn, int32_t baseVertex) {
+      indexBuffer = bytes(indices);
+      return [&, count = uint32_t(indices.size()), restartOn, baseVertex](Fixture& f) {
+        f.inputs.indexBuffer = &indexBuffer;
+        f.inputs.indexType = type;
+        f.state.primitiveRestart = restartOn;
+        f.args.indexed = true;
+        f.args.count = count;
+        f.args.baseVertex = baseVertex;
+      };
+    };
+    expectDrawError(indexed(list, false, 0), ErrorCode::OutOfRange, {"buffer"},
+                    what + ": the restart index as a vertex");
     for (const size_t at : {size_t(3), size_t(17), size_t(25)}) {
       std::vector<uint32_t> bad = list;
       bad[at] = 6;  // one past the last vertex
-      expectDrawError(
-          [&](Fixture& f) {
-            static Buffer b;
-            b = bytes(bad);
-            f.inputs.indexBuffer = &b;
-            f.inputs.indexType = type;
-            f.state.primitiveRestart = true;
-            f.args.indexed = true;
-            f.args.count = uint32_t(bad.size());
-          },
-          ErrorCode::OutOfRange, {"buffer"}, what + ": index 6 at " + std::to_string(at));
+      expectDrawError(indexed(bad, true, 0), ErrorCode::OutOfRange, {"buffer"},
+                      what + ": index 6 at " + std::to_string(at));
     }
     std::vector<uint32_t> low = list;
     for (uint32_t& i : low) i = i == restart ? i : i + 2;
     low[19] = 1;  // 1 - 2: negative
-    expectDrawError(
-        [&](Fixture& f) {
-          static Buffer b;
-          b = bytes(low);
-          f.inputs.indexBuffer = &b;
-          f.inputs.indexType = type;
-          f.state.primitiveRestart = true;
-          f.args.indexed = true;
-          f.args.count = uint32_t(low.size());
-          f.args.baseVertex = -2;
-        },
-        ErrorCode::OutOfRange, {"index 1 at position 19", "baseVertex -2"}, what + ": negative vertex");
+    expectDrawError(indexed(low, true, -2), ErrorCode::OutOfRange,
+                    {"index 1 at position 19", "baseVertex -2"}, what + ": negative vertex");
   }
 }
 
