@@ -13,12 +13,28 @@ option(TESSERA_BUILD_TESTS "Build the test suite" ON)
 option(TESSERA_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 set(TESSERA_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
 
-# The instruction set the build targets (docs/adr/0008-simd-build-target.md).
-# x86-64-v3 (AVX2, FMA, BMI2, POPCNT; every x86-64 CPU since 2013-2015) is the
-# default; "x86-64" is the portable fallback. With -ffp-contract=off no FMA is
-# formed from separate operations, so every target computes the same bits.
-set(TESSERA_ARCH "x86-64-v3" CACHE STRING "Target instruction set (-march): x86-64-v3, x86-64-v4, x86-64, native")
-add_compile_options(-march=${TESSERA_ARCH} -ffp-contract=off -fno-fast-math -Wall -Wextra -Wpedantic -Wno-psabi)
+# The instruction set the build targets (docs/adr/0008-simd-build-target-and-lanes.md).
+# "auto" (the default) is the highest level the configuring machine's CPU runs:
+# x86-64-v4 (AVX-512, where a Float<16> is one register), else x86-64-v3 (AVX2,
+# FMA, BMI2; every x86-64 CPU since 2013-2015), else x86-64, the portable
+# fallback. Name a level to build for other machines than this one. With
+# -ffp-contract=off no FMA is formed from separate operations, so every level
+# computes the same bits.
+set(TESSERA_ARCH "auto" CACHE STRING "Target instruction set (-march): auto, x86-64-v4, x86-64-v3, x86-64, native")
+set(tessera_march "${TESSERA_ARCH}")
+if(TESSERA_ARCH STREQUAL "auto")
+  try_run(arch_probe_ran arch_probe_compiled ${CMAKE_BINARY_DIR}/arch_probe ${CMAKE_SOURCE_DIR}/cmake/arch_probe.cpp
+          RUN_OUTPUT_VARIABLE tessera_march)
+  if(NOT arch_probe_compiled OR NOT arch_probe_ran EQUAL 0 OR NOT tessera_march MATCHES "^x86-64(-v[34])?$")
+    message(FATAL_ERROR "TESSERA_ARCH=auto: the CPU probe cmake/arch_probe.cpp failed (output '${tessera_march}'); "
+                        "name a level instead, e.g. -DTESSERA_ARCH=x86-64-v3")
+  endif()
+endif()
+message(STATUS "tessera: TESSERA_ARCH=${TESSERA_ARCH}: building with -march=${tessera_march}")
+# -mneeded marks the objects with the ISA level they need (GNU_PROPERTY_X86_ISA_1_NEEDED), so that
+# on a CPU without it glibc's loader stops the program with "CPU ISA level is lower than required"
+# before any instruction of the level runs (static initialisers included).
+add_compile_options(-march=${tessera_march} -mneeded -ffp-contract=off -fno-fast-math -Wall -Wextra -Wpedantic -Wno-psabi)
 if(TESSERA_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -256,15 +256,14 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
       for (int qy = qy0; qy < y1; qy += 2) {
         if (blockSpans && qy + 1 < backend.height()) {
           // The block's row of four quads as one span of 16 lanes or two of 8.
+          // At 16 lanes a row with one half empty (most rows of small
+          // triangles) runs the other half at 8: the same bits, half the lanes.
           const int shift = (qy - by) * kBlockSize;
-          if (laneWidth == 16) {
-            const uint32_t coverage = spanCoverage<16>(mask, shift);
-            if (coverage) {
-              shadeSpan<16>(withFlat(in16, flat16), offsets16.get(stepX, stepY), spanRow, bx, qy, coverage,
-                            in16, backend);
-            }
+          const uint32_t left = spanCoverage<8>(mask, shift), right = spanCoverage<8>(mask, shift + 4);
+          if (laneWidth == 16 && left && right) {
+            shadeSpan<16>(withFlat(in16, flat16), offsets16.get(stepX, stepY), spanRow, bx, qy,
+                          left | (right << 8), in16, backend);
           } else {
-            const uint32_t left = spanCoverage<8>(mask, shift), right = spanCoverage<8>(mask, shift + 4);
             if (left)
               shadeSpan<8>(withFlat(in8, flat8), offsets8.get(stepX, stepY), spanRow, bx, qy, left, in8,
                            backend);
