@@ -72,13 +72,17 @@ static_assert(kBlockSize * kBlockSize == 64);
 
 class TileDepthBounds {
  public:
-  // Forgets every block; the tile's top-left pixel is (x0, y0).
+  // Forgets every block; the tile's top-left pixel is (x0, y0). O(1): a tile
+  // is reset for every batch it has triangles in (hundreds of times a frame
+  // for a dense mesh), so the per-block state is marked stale by bits, not
+  // rewritten.
   void reset(DepthStencilTarget* ds, int x0, int y0) {
     ds_ = ds;
     x0_ = x0;
     y0_ = y0;
-    known_.fill(false);
-    written_.fill(BlockDepthWrites{});
+    known_ = 0;
+    writtenSince_ = 0;
+    uniform_ = false;
     tileKnown_ = false;
   }
 
@@ -86,8 +90,8 @@ class TileDepthBounds {
   // bounds are known without reading the buffer.
   void resetUniform(DepthStencilTarget* ds, int x0, int y0, uint32_t word) {
     reset(ds, x0, y0);
-    bounds_.fill({word, word});
-    known_.fill(true);
+    uniform_ = true;
+    uniformWord_ = word;
   }
 
   // Bounds over the whole tile (the level above the blocks).
@@ -106,12 +110,13 @@ class TileDepthBounds {
   }
 
   // Bounds of block (bx, by) of the tile (0..kTileBlocks-1), from the depth
-  // buffer on first use.
+  // buffer on first use (or the cleared word of a uniform tile).
   DepthBounds get(int bx, int by) {
     const int i = by * kTileBlocks + bx;
-    if (!known_[size_t(i)]) {
-      bounds_[size_t(i)] = scan(bx, by);
-      known_[size_t(i)] = true;
+    const uint64_t bit = uint64_t(1) << i;
+    if (!(known_ & bit)) {
+      bounds_[size_t(i)] = uniform_ ? DepthBounds{uniformWord_, uniformWord_} : scan(bx, by);
+      known_ |= bit;
     }
     return bounds_[size_t(i)];
   }
@@ -126,10 +131,12 @@ class TileDepthBounds {
     if (w.pixels == 0) return;
     tileKnown_ = false;
     const size_t i = size_t(by * kTileBlocks + bx);
+    const uint64_t bit = uint64_t(1) << i;
     BlockDepthWrites& since = written_[i];
     const uint64_t all = pixelsInTarget(bx, by);
-    if ((w.pixels & all) == all) {
+    if ((w.pixels & all) == all || !(writtenSince_ & bit)) {
       since = w;
+      writtenSince_ |= bit;
     } else {
       since.add(w);
     }
@@ -139,7 +146,7 @@ class TileDepthBounds {
       const DepthBounds b = get(bx, by);
       bounds_[i] = {std::min(b.lo, w.lo), std::max(b.hi, w.hi)};
     }
-    known_[i] = true;
+    known_ |= bit;
   }
 
  private:
@@ -183,9 +190,13 @@ class TileDepthBounds {
     return b;
   }
 
+  static_assert(kTileBlocks * kTileBlocks == 64, "one bit per block of a tile");
   DepthStencilTarget* ds_ = nullptr;
   int x0_ = 0, y0_ = 0;
-  std::array<bool, kTileBlocks * kTileBlocks> known_{};
+  uint64_t known_ = 0;         // bit i: bounds_[i] is valid
+  uint64_t writtenSince_ = 0;  // bit i: written_[i] holds this batch's writes
+  bool uniform_ = false;       // the tile holds uniformWord_ everywhere (at reset)
+  uint32_t uniformWord_ = 0;
   bool tileKnown_ = false;
   DepthBounds tile_{};
   std::array<DepthBounds, kTileBlocks * kTileBlocks> bounds_{};

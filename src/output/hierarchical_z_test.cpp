@@ -86,6 +86,30 @@ TEST(HierarchicalZ, WritesThatMissAPixelLeaveItsOldDepthInTheBounds) {
   EXPECT_EQ(f.hiz.get(0, 0).lo, kNear);
 }
 
+TEST(HierarchicalZ, AUniformResetTakesTheClearedWordAndForgetsTheLastBatch) {
+  Fixture f;
+  // A batch that completes block (0, 0), then a fast clear to kFar: the
+  // bounds come from the cleared word, not from the buffer (which the tile
+  // clears later) nor from the last batch's writes.
+  f.hiz.update(0, 0, f.write(kNear, [](int, int) { return true; }));
+  EXPECT_EQ(f.hiz.get(0, 0).hi, kNear);
+  f.hiz.resetUniform(&f.ds, 0, 0, kFar);
+  EXPECT_EQ(f.hiz.get(0, 0).lo, kFar);
+  EXPECT_EQ(f.hiz.get(0, 0).hi, kFar);
+  EXPECT_EQ(f.hiz.tile().lo, kFar);
+  EXPECT_EQ(f.hiz.tile().hi, kFar);
+  // A partial write widens the uniform bounds; the next plain reset scans.
+  for (int y = 0; y < kBlockSize; ++y) {
+    for (int x = 0; x < kBlockSize; ++x) f.ds.depthRow(y)[x] = kFar;
+  }
+  f.hiz.update(0, 0, f.write(kCleared, [](int x, int) { return x == 0; }));
+  EXPECT_EQ(f.hiz.get(0, 0).lo, kFar);
+  EXPECT_EQ(f.hiz.get(0, 0).hi, kCleared);
+  f.hiz.reset(&f.ds, 0, 0);
+  EXPECT_EQ(f.hiz.get(1, 0).lo, kCleared);  // the buffer outside block (0, 0)
+  EXPECT_EQ(f.hiz.get(0, 0).lo, kFar);
+}
+
 TEST(HierarchicalZ, ABlockCutByTheTargetEdgeIsCompleteWithItsPixelsInside) {
   DepthStencilTarget ds(12, 12);  // block (1, 1) has 4 x 4 pixels in the target
   for (int y = 0; y < 12; ++y) {

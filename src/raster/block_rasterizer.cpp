@@ -74,6 +74,25 @@ uint32_t rowCoverage(const EdgeRow e[3], const int64_t bound[3]) {
 #endif
 }
 
+// Lane k's bits as masks (all ones where set), for building offsets
+// s * k with ands and adds: the vectors load from these tables, where
+// lane-by-lane inserts would be stored to the stack and read back as one
+// vector, which stalls store forwarding on every triangle.
+template <int N> simd::detail::VectorOf<int64_t, N> laneMask(const int64_t (&table)[16]) {
+  simd::detail::VectorOf<int64_t, N> m;
+  std::memcpy(&m, table, sizeof(m));
+  return m;
+}
+// Span lane k is pixel (2 (k / 4) + (k & 1), (k >> 1) & 1): x bit 0 from lane
+// bit 0, x bits 1 and 2 from lane bits 2 and 3, y from lane bit 1.
+alignas(64) constexpr int64_t kSpanX1[16] = {0, -1, 0, -1, 0, -1, 0, -1, 0, -1, 0, -1, 0, -1, 0, -1};
+alignas(64) constexpr int64_t kSpanX2[16] = {0, 0, 0, 0, -1, -1, -1, -1, 0, 0, 0, 0, -1, -1, -1, -1};
+alignas(64) constexpr int64_t kSpanX4[16] = {0, 0, 0, 0, 0, 0, 0, 0, -1, -1, -1, -1, -1, -1, -1, -1};
+alignas(64) constexpr int64_t kSpanY1[16] = {0, 0, -1, -1, 0, 0, -1, -1, 0, 0, -1, -1, 0, 0, -1, -1};
+// Pixel k = 0..3 of a row: bits 0 and 1 of k.
+alignas(64) constexpr int64_t kRowBit0[16] = {0, -1, 0, -1};
+alignas(64) constexpr int64_t kRowBit1[16] = {0, 0, -1, -1};
+
 // Edge values of a span's N lanes relative to its top-left pixel centre.
 // Computed on a triangle's first span (most triangles of a dense mesh have
 // none); left uninitialised until then rather than held in a std::optional,
@@ -83,15 +102,13 @@ template <int N> struct SpanOffsets {
   bool ready = false;
   const SpanOffsets& get(const int64_t stepX[3], const int64_t stepY[3]) {
     if (!ready) {
-      // Lane k is pixel (2 (k / 4) + (k & 1), (k >> 1) & 1): a quad's four
-      // offsets, then each next quad two pixels on (adds: int64 lane
-      // multiplies are not AVX2 instructions).
+      using V = simd::detail::VectorOf<int64_t, N>;
+      // Exact int64 ands and adds (int64 lane multiplies are not AVX2 instructions).
+      const V x1 = laneMask<N>(kSpanX1), x2 = laneMask<N>(kSpanX2), x4 = laneMask<N>(kSpanX4);
+      const V y1 = laneMask<N>(kSpanY1);
       for (int i = 0; i < 3; ++i) {
-        const int64_t quad[4] = {0, stepX[i], stepY[i], stepX[i] + stepY[i]};
-        int64_t across = 0;
-        for (int q = 0; q < N / 4; ++q, across += 2 * stepX[i]) {
-          for (int k = 0; k < 4; ++k) edge[i][4 * q + k] = across + quad[k];
-        }
+        const V sx = V{} + stepX[i], sy = V{} + stepY[i];
+        edge[i] = (sx & x1) + ((sx + sx) & x2) + ((sx * 4) & x4) + (sy & y1);
       }
       ready = true;
     }
@@ -143,10 +160,11 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
   }
   // Edge values of pixels 0..7 of a block row relative to its first pixel.
   EdgeRow rowSteps[3];
+  const Int64x4 bit0 = laneMask<4>(kRowBit0), bit1 = laneMask<4>(kRowBit1);
   for (int i = 0; i < 3; ++i) {
-    const int64_t s = stepX[i], s2 = s + s;
-    rowSteps[i].left = Int64x4{0, s, s2, s2 + s};
-    rowSteps[i].right = rowSteps[i].left + (s2 + s2);
+    const Int64x4 s = Int64x4{} + stepX[i];
+    rowSteps[i].left = (s & bit0) + ((s + s) & bit1);
+    rowSteps[i].right = rowSteps[i].left + (s * 4);
   }
   // Covered: E_i >= minInside[i], that is E_i > minInside[i] - 1 (AVX2 has no int64 >=).
   int64_t coverBound[3];
