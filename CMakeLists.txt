@@ -30,6 +30,12 @@ if(TESSERA_ARCH STREQUAL "auto")
                         "name a level instead, e.g. -DTESSERA_ARCH=x86-64-v3")
   endif()
 endif()
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-march=${tessera_march}" tessera_march_accepted_${tessera_march})
+if(NOT tessera_march_accepted_${tessera_march})
+  message(FATAL_ERROR "TESSERA_ARCH=${TESSERA_ARCH}: the compiler does not accept -march=${tessera_march}; "
+                      "expected auto, x86-64-v4, x86-64-v3, x86-64 or another -march value")
+endif()
 message(STATUS "tessera: TESSERA_ARCH=${TESSERA_ARCH}: building with -march=${tessera_march}")
 # -mneeded marks the objects with the ISA level they need (GNU_PROPERTY_X86_ISA_1_NEEDED), so that
 # on a CPU without it glibc's loader stops the program with "CPU ISA level is lower than required"
