@@ -170,6 +170,10 @@ template <int N> uint32_t bits(Mask<N> m) {
   if constexpr (N == 4) return uint32_t(_mm_movemask_ps(__m128(m.v)));
   if constexpr (N == 8) return uint32_t(_mm256_movemask_ps(__m256(m.v)));
   if constexpr (N == 16) {
+#if defined(__AVX512F__)
+    // A mask lane is 0 or -1: its sign bit, one compare into a mask register.
+    return uint32_t(_mm512_cmplt_epi32_mask(__m512i(m.v), _mm512_setzero_si512()));
+#endif
     const __m256 lo = __m256(__builtin_shufflevector(m.v, m.v, 0, 1, 2, 3, 4, 5, 6, 7));
     const __m256 hi = __m256(__builtin_shufflevector(m.v, m.v, 8, 9, 10, 11, 12, 13, 14, 15));
     return uint32_t(_mm256_movemask_ps(lo)) | (uint32_t(_mm256_movemask_ps(hi)) << 8);
@@ -211,16 +215,22 @@ template <class F> F clamp(F x, F lo, F hi) { return min(max(x, lo), hi); }
 
 #if defined(__AVX__)
 namespace detail {
-// op4 / op8 applied to the 4- or 8-lane pieces of a (N = 4, 8, 16): the SSE4.1 / AVX forms of abs,
-// sqrt, floor, ceil, roundEven and trunc below, which give the same bits as the scalar std::
-// functions (sqrt is correctly rounded, rounding to an integer is exact, abs clears the sign bit).
-template <int N, class Op4, class Op8> Float<N> byPieces(Float<N> a, Op4 op4, Op8 op8) {
+// op4 / op8 / op16 applied to the 4-, 8- or 16-lane pieces of a (N = 4, 8, 16): the SSE4.1 / AVX /
+// AVX-512 forms of abs, sqrt, floor, ceil, roundEven and trunc below, which give the same bits as the
+// scalar std:: functions (sqrt is correctly rounded, rounding to an integer is exact, abs clears the
+// sign bit). Without AVX-512, 16 lanes are two 8-lane pieces. (The AVX-512 forms are the masked ones
+// with every lane set: GCC 12's unmasked ones start from an undefined vector and warn about it.)
+template <int N, class Op4, class Op8, class Op16>
+[[gnu::always_inline]] inline Float<N> byPieces(Float<N> a, Op4 op4, Op8 op8, [[maybe_unused]] Op16 op16) {
   using V = typename Float<N>::Vec;
   if constexpr (N == 4) {
     return Float<N>::fromVector(V(op4(__m128(a.v))));
   } else if constexpr (N == 8) {
     return Float<N>::fromVector(V(op8(__m256(a.v))));
   } else {
+#if defined(__AVX512F__)
+    return Float<N>::fromVector(V(op16(__m512(a.v))));
+#endif
     using V8 = VectorOf<float, 8>;
     const V8 lo = V8(op8(__m256(__builtin_shufflevector(a.v, a.v, 0, 1, 2, 3, 4, 5, 6, 7))));
     const V8 hi = V8(op8(__m256(__builtin_shufflevector(a.v, a.v, 8, 9, 10, 11, 12, 13, 14, 15))));
@@ -229,52 +239,63 @@ template <int N, class Op4, class Op8> Float<N> byPieces(Float<N> a, Op4 op4, Op
   }
 }
 }  // namespace detail
-#define TESSERA_SIMD_PIECES(N, a, op4, op8) \
-  if constexpr (N > 1)                      \
-  return detail::byPieces<N>(               \
-      a, [](__m128 x) { return op4; }, [](__m256 x) { return op8; })
+#if defined(__AVX512F__)
+#define TESSERA_SIMD_OP16(op16) [](__m512 x) { return op16; }
 #else
-#define TESSERA_SIMD_PIECES(N, a, op4, op8) static_cast<void>(0)
+#define TESSERA_SIMD_OP16(op16) [](int) { return 0; }
+#endif
+#define TESSERA_SIMD_PIECES(N, a, op4, op8, op16) \
+  if constexpr (N > 1)                            \
+  return detail::byPieces<N>(                     \
+      a, [](__m128 x) { return op4; }, [](__m256 x) { return op8; }, TESSERA_SIMD_OP16(op16))
+#else
+#define TESSERA_SIMD_PIECES(N, a, op4, op8, op16) static_cast<void>(0)
 #endif
 
 template <int N> Float<N> abs(Float<N> a) {
-  TESSERA_SIMD_PIECES(N, a, _mm_andnot_ps(_mm_set1_ps(-0.0f), x), _mm256_andnot_ps(_mm256_set1_ps(-0.0f), x));
+  TESSERA_SIMD_PIECES(N, a, _mm_andnot_ps(_mm_set1_ps(-0.0f), x), _mm256_andnot_ps(_mm256_set1_ps(-0.0f), x),
+                      _mm512_abs_ps(x));
   Float<N> r;
   for (int i = 0; i < N; ++i) r.v[i] = std::fabs(a.v[i]);
   return r;
 }
 template <int N> Float<N> sqrt(Float<N> a) {
-  TESSERA_SIMD_PIECES(N, a, _mm_sqrt_ps(x), _mm256_sqrt_ps(x));
+  TESSERA_SIMD_PIECES(N, a, _mm_sqrt_ps(x), _mm256_sqrt_ps(x), _mm512_mask_sqrt_ps(x, 0xFFFF, x));
   Float<N> r;
   for (int i = 0; i < N; ++i) r.v[i] = std::sqrt(a.v[i]);
   return r;
 }
 template <int N> Float<N> floor(Float<N> a) {
-  TESSERA_SIMD_PIECES(N, a, _mm_floor_ps(x), _mm256_floor_ps(x));
+  TESSERA_SIMD_PIECES(N, a, _mm_floor_ps(x), _mm256_floor_ps(x),
+                      _mm512_mask_roundscale_ps(x, 0xFFFF, x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC));
   Float<N> r;
   for (int i = 0; i < N; ++i) r.v[i] = std::floor(a.v[i]);
   return r;
 }
 template <int N> Float<N> ceil(Float<N> a) {
-  TESSERA_SIMD_PIECES(N, a, _mm_ceil_ps(x), _mm256_ceil_ps(x));
+  TESSERA_SIMD_PIECES(N, a, _mm_ceil_ps(x), _mm256_ceil_ps(x),
+                      _mm512_mask_roundscale_ps(x, 0xFFFF, x, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC));
   Float<N> r;
   for (int i = 0; i < N; ++i) r.v[i] = std::ceil(a.v[i]);
   return r;
 }
 // Round half to even, as the default IEEE rounding mode does.
 template <int N> Float<N> roundEven(Float<N> a) {
-  TESSERA_SIMD_PIECES(N, a, _mm_round_ps(x, _MM_FROUND_NEARBYINT), _mm256_round_ps(x, _MM_FROUND_NEARBYINT));
+  TESSERA_SIMD_PIECES(N, a, _mm_round_ps(x, _MM_FROUND_NEARBYINT), _mm256_round_ps(x, _MM_FROUND_NEARBYINT),
+                      _mm512_mask_roundscale_ps(x, 0xFFFF, x, _MM_FROUND_CUR_DIRECTION | _MM_FROUND_NO_EXC));
   Float<N> r;
   for (int i = 0; i < N; ++i) r.v[i] = std::nearbyint(a.v[i]);
   return r;
 }
 template <int N> Float<N> trunc(Float<N> a) {
-  TESSERA_SIMD_PIECES(N, a, _mm_round_ps(x, _MM_FROUND_TRUNC), _mm256_round_ps(x, _MM_FROUND_TRUNC));
+  TESSERA_SIMD_PIECES(N, a, _mm_round_ps(x, _MM_FROUND_TRUNC), _mm256_round_ps(x, _MM_FROUND_TRUNC),
+                      _mm512_mask_roundscale_ps(x, 0xFFFF, x, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC));
   Float<N> r;
   for (int i = 0; i < N; ++i) r.v[i] = std::trunc(a.v[i]);
   return r;
 }
 #undef TESSERA_SIMD_PIECES
+#undef TESSERA_SIMD_OP16
 inline float abs(float a) { return std::fabs(a); }
 inline float sqrt(float a) { return std::sqrt(a); }
 inline float floor(float a) { return std::floor(a); }

@@ -106,7 +106,7 @@ inline float toFloat(int32_t x) { return float(x); }
 template <int N> simd::Float<N> toFloat(simd::Int<N> x) { return simd::toFloat(x); }
 
 // float -> int32 after clamping to [-2^30, 2^30] (NaN -> -2^30): defined for every input.
-template <class F> IntT<F> toIntClamped(F x) {
+template <class F> [[gnu::always_inline]] inline IntT<F> toIntClamped(F x) {
   return truncate(simd::clamp(x, F(-1073741824.0f), F(1073741824.0f)));
 }
 
