@@ -25,13 +25,14 @@ template <int N> Float<N> loadEdge(int start) {
 template <int N> void expectLanewiseEqualsScalar() {
   for (int s = 0; s < 16; ++s) {
     const Float<N> a = loadEdge<N>(s), b = loadEdge<N>(s + 5);
-    const Float<N> results[] = {a + b,    a - b,     a * b,     a / b,  sqrt(a),
-                                floor(a), min(a, b), max(a, b), abs(a), roundEven(a)};
+    const Float<N> results[] = {a + b,     a - b,     a * b,  a / b,        sqrt(a), floor(a),
+                                min(a, b), max(a, b), abs(a), roundEven(a), ceil(a), trunc(a)};
     for (int i = 0; i < N; ++i) {
       const float x = a[i], y = b[i];
       const float expected[] = {x + y,         x - y,         x * y,         x / y,        std::sqrt(x),
-                                std::floor(x), x < y ? x : y, x > y ? x : y, std::fabs(x), std::nearbyint(x)};
-      for (int k = 0; k < 10; ++k) {
+                                std::floor(x), x < y ? x : y, x > y ? x : y, std::fabs(x), std::nearbyint(x),
+                                std::ceil(x),  std::trunc(x)};
+      for (int k = 0; k < 12; ++k) {
         EXPECT_EQ(std::bit_cast<uint32_t>(results[k][i]), std::bit_cast<uint32_t>(expected[k]))
             << "N=" << N << " op " << k << " lane " << i << " a=" << x << " b=" << y;
       }
