@@ -74,24 +74,21 @@ uint32_t rowCoverage(const EdgeRow e[3], const int64_t bound[3]) {
 #endif
 }
 
-// Lane k's bits as masks (all ones where set), for building offsets
-// s * k with ands and adds: the vectors load from these tables, where
-// lane-by-lane inserts would be stored to the stack and read back as one
-// vector, which stalls store forwarding on every triangle.
-template <int N> simd::detail::VectorOf<int64_t, N> laneMask(const int64_t (&table)[16]) {
+// kLaneBit[b][k]: all ones where bit b of lane number k is set. Offsets s * k
+// are built from these with ands and adds; the vectors load from the table,
+// where lane-by-lane inserts would be stored to the stack and read back as
+// one vector, which stalls store forwarding on every triangle.
+alignas(64) constexpr int64_t kLaneBit[4][16] = {
+    {0, -1, 0, -1, 0, -1, 0, -1, 0, -1, 0, -1, 0, -1, 0, -1},
+    {0, 0, -1, -1, 0, 0, -1, -1, 0, 0, -1, -1, 0, 0, -1, -1},
+    {0, 0, 0, 0, -1, -1, -1, -1, 0, 0, 0, 0, -1, -1, -1, -1},
+    {0, 0, 0, 0, 0, 0, 0, 0, -1, -1, -1, -1, -1, -1, -1, -1},
+};
+template <int N> simd::detail::VectorOf<int64_t, N> laneBit(int b) {
   simd::detail::VectorOf<int64_t, N> m;
-  std::memcpy(&m, table, sizeof(m));
+  std::memcpy(&m, kLaneBit[b], sizeof(m));
   return m;
 }
-// Span lane k is pixel (2 (k / 4) + (k & 1), (k >> 1) & 1): x bit 0 from lane
-// bit 0, x bits 1 and 2 from lane bits 2 and 3, y from lane bit 1.
-alignas(64) constexpr int64_t kSpanX1[16] = {0, -1, 0, -1, 0, -1, 0, -1, 0, -1, 0, -1, 0, -1, 0, -1};
-alignas(64) constexpr int64_t kSpanX2[16] = {0, 0, 0, 0, -1, -1, -1, -1, 0, 0, 0, 0, -1, -1, -1, -1};
-alignas(64) constexpr int64_t kSpanX4[16] = {0, 0, 0, 0, 0, 0, 0, 0, -1, -1, -1, -1, -1, -1, -1, -1};
-alignas(64) constexpr int64_t kSpanY1[16] = {0, 0, -1, -1, 0, 0, -1, -1, 0, 0, -1, -1, 0, 0, -1, -1};
-// Pixel k = 0..3 of a row: bits 0 and 1 of k.
-alignas(64) constexpr int64_t kRowBit0[16] = {0, -1, 0, -1};
-alignas(64) constexpr int64_t kRowBit1[16] = {0, 0, -1, -1};
 
 // Edge values of a span's N lanes relative to its top-left pixel centre.
 // Computed on a triangle's first span (most triangles of a dense mesh have
@@ -102,13 +99,14 @@ template <int N> struct SpanOffsets {
   bool ready = false;
   const SpanOffsets& get(const int64_t stepX[3], const int64_t stepY[3]) {
     if (!ready) {
+      // Lane k is pixel (2 (k / 4) + (k & 1), (k >> 1) & 1): x from lane bits
+      // 0, 2 and 3, y from lane bit 1. Exact int64 ands and adds (int64 lane
+      // multiplies are not AVX2 instructions).
       using V = simd::detail::VectorOf<int64_t, N>;
-      // Exact int64 ands and adds (int64 lane multiplies are not AVX2 instructions).
-      const V x1 = laneMask<N>(kSpanX1), x2 = laneMask<N>(kSpanX2), x4 = laneMask<N>(kSpanX4);
-      const V y1 = laneMask<N>(kSpanY1);
+      const V bit0 = laneBit<N>(0), bit1 = laneBit<N>(1), bit2 = laneBit<N>(2), bit3 = laneBit<N>(3);
       for (int i = 0; i < 3; ++i) {
         const V sx = V{} + stepX[i], sy = V{} + stepY[i];
-        edge[i] = (sx & x1) + ((sx + sx) & x2) + ((sx * 4) & x4) + (sy & y1);
+        edge[i] = (sx & bit0) + ((sx + sx) & bit2) + ((sx * 4) & bit3) + (sy & bit1);
       }
       ready = true;
     }
@@ -160,7 +158,7 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
   }
   // Edge values of pixels 0..7 of a block row relative to its first pixel.
   EdgeRow rowSteps[3];
-  const Int64x4 bit0 = laneMask<4>(kRowBit0), bit1 = laneMask<4>(kRowBit1);
+  const Int64x4 bit0 = laneBit<4>(0), bit1 = laneBit<4>(1);  // pixel k = 0..3: its bits 0 and 1
   for (int i = 0; i < 3; ++i) {
     const Int64x4 s = Int64x4{} + stepX[i];
     rowSteps[i].left = (s & bit0) + ((s + s) & bit1);
