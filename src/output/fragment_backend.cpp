@@ -339,10 +339,20 @@ template <int N> uint32_t FragmentBackend::testSpanDepth(int qx, int qy, Float<N
   using L = span::Lanes<N>;
   uint32_t* const row0 = spanDepth_ + size_t(qy) * size_t(width_) + size_t(qx);
   uint32_t* const row1 = row0 + width_;
-  const typename L::Words stored = L::gather(row0, row1);
   const typename L::Words word =
       spanDepthFloat_ ? span::floatDepthWords<N>(depth) : span::depthWords<N>(*fb_.depthStencil, depth);
-  const uint32_t pass = span::compareWords<N>(state_.depth.compare, word, stored) & lanes;
+  constexpr uint32_t kAllLanes = (1u << N) - 1u;
+  if (depthAccepted_ && lanes == kAllLanes) {
+    // Every lane passes and is written: the stored words are not needed.
+    if (state_.depth.writeEnable) {
+      L::scatter(row0, row1, word);
+      if (tracked_) tracked_->add(span::blockWrites<N>(lanes, word, qx, qy));
+    }
+    return lanes;
+  }
+  const typename L::Words stored = L::gather(row0, row1);
+  const uint32_t pass =
+      depthAccepted_ ? lanes : span::compareWords<N>(state_.depth.compare, word, stored) & lanes;
   stats_.depthFailed += uint64_t(std::popcount(lanes & ~pass));
   if (state_.depth.writeEnable && pass) {
     const typename L::Words written = L::select(pass, word, stored);

@@ -68,6 +68,10 @@ class alignas(64) FragmentBackend {
   void rejectFragments(uint32_t count) { stats_.depthFailed += count; }
   // While set, every depth word written is added to `w`.
   void trackDepthWrites(BlockDepthWrites* w) { tracked_ = w; }
+  // While set, the spans' depth test passes every lane without reading the
+  // buffer: hierarchical Z has shown (acceptsBlock) that the fragments of the
+  // block being shaded all pass.
+  void acceptDepth(bool accepted) { depthAccepted_ = accepted; }
 
  private:
   bool testDepthStencil(int x, int y, float z, bool frontFacing, int sample = 0);
@@ -116,6 +120,7 @@ class alignas(64) FragmentBackend {
   uint32_t* spanDepth_ = nullptr;  // the depth words, width_ per row (spans with a depth test)
   bool spanDepthFloat_ = false;    // D32 words: the float's bits after encodeDepth's clamp
   BlockDepthWrites* tracked_ = nullptr;
+  bool depthAccepted_ = false;
   bool fast_ = false;
   bool spans_ = false;
   bool hierarchicalZ_ = false;

@@ -50,6 +50,23 @@ inline bool rejectsBlock(CompareOp op, uint32_t triLo, uint32_t triHi, DepthBoun
   return false;
 }
 
+// Whether every fragment with a depth word in [triLo, triHi] passes `op`
+// against every stored word in `b`: the block's depth test is decided without
+// reading the buffer (HyperZ's trivial accept).
+inline bool acceptsBlock(CompareOp op, uint32_t triLo, uint32_t triHi, DepthBounds b) {
+  switch (op) {
+    case CompareOp::Never: return false;
+    case CompareOp::Less: return triHi < b.lo;
+    case CompareOp::LessOrEqual: return triHi <= b.lo;
+    case CompareOp::Greater: return triLo > b.hi;
+    case CompareOp::GreaterOrEqual: return triLo >= b.hi;
+    case CompareOp::Equal: return b.lo == b.hi && triLo == triHi && triLo == b.lo;
+    case CompareOp::NotEqual: return triHi < b.lo || triLo > b.hi;
+    case CompareOp::Always: return true;
+  }
+  return false;
+}
+
 // The depth words written into one block, and which of its pixels they
 // went to (bit (y % 8) * 8 + x % 8): gathered by the back end while one
 // triangle shades the block, and accumulated per block over a batch.

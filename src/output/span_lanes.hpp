@@ -194,11 +194,13 @@ template <int N> Float<N> channel(WordsOf<N> w, int c) {
 }
 
 // ColorTarget::write's float -> UNorm8 rule per lane: 0 for NaN and c <= 0,
-// 255 from 1 up, else floor(255 c + 0.5) (truncation is floor there: positive).
+// 255 from 1 up, else floor(255 c + 0.5). Clamping 255 c + 0.5 to [0, 255]
+// and truncating gives those bytes: c <= 0 leaves at most 0.5, c >= 1 at
+// least 255.5, and max(NaN, 0) is 0 (simd::max keeps its second operand
+// unless the first is greater); in between, truncation is floor.
 template <int N> WordsOf<N> toUNorm8(Float<N> c) {
   const Float<N> scaled = c * Float<N>(255.0f) + Float<N>(0.5f);
-  const Float<N> v = simd::select(
-      c > Float<N>(0.0f), simd::select(c >= Float<N>(1.0f), Float<N>(255.0f), scaled), Float<N>(0.0f));
+  const Float<N> v = simd::clamp(scaled, Float<N>(0.0f), Float<N>(255.0f));
   return WordsOf<N>(__builtin_convertvector(v.v, simd::detail::VectorOf<int32_t, N>));
 }
 

@@ -37,10 +37,15 @@ DepthRange depthRange(const setup::TriangleSetup& t, const output::FragmentBacke
   return {backend.depthWord(zmin + t.depthBias - margin), backend.depthWord(zmax + t.depthBias + margin)};
 }
 
-// float(e) for exact edge values |e| < 2^51, lane-wise: e becomes a double
-// exactly (added to the bits of 1.5 * 2^52, whose ulp is 1), and that double
-// rounds to the same float as the integer would.
+// float(e) for exact edge values |e| < 2^51, lane-wise. AVX-512DQ converts
+// int64 lanes to float directly, rounding once as the scalar conversion does.
+// Without it, e becomes a double exactly (added to the bits of 1.5 * 2^52,
+// whose ulp is 1), and that double rounds to the same float as the integer
+// would.
 template <int N> Float<N> edgeToFloat(simd::detail::VectorOf<int64_t, N> e) {
+#if defined(__AVX512DQ__)
+  return Float<N>::fromVector(__builtin_convertvector(e, typename Float<N>::Vec));
+#else
   using D = simd::detail::VectorOf<double, N>;
   const int64_t magicBits = 0x4338000000000000;  // 1.5 * 2^52
   const auto biased = e + magicBits;
@@ -48,6 +53,7 @@ template <int N> Float<N> edgeToFloat(simd::detail::VectorOf<int64_t, N> e) {
   std::memcpy(&d, &biased, sizeof(d));
   d = d - 6755399441055744.0;
   return Float<N>::fromVector(__builtin_convertvector(d, typename Float<N>::Vec));
+#endif
 }
 
 // An edge function's values at a block row's 8 pixels, as two halves of 4
@@ -260,7 +266,11 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
       }
 
       output::BlockDepthWrites writes;
-      if (useHiZ) backend.trackDepthWrites(&writes);
+      if (useHiZ) {
+        backend.trackDepthWrites(&writes);
+        backend.acceptDepth(
+            output::acceptsBlock(backend.depthCompare(), range.lo, range.hi, hiz->get(tbx, tby)));
+      }
       const int qx0 = x0 & ~1, qy0 = y0 & ~1;
       // The block's rows of quads as spans: every pixel of the rows lies in the targets.
       const bool blockSpans = spans && bx + kBlockSize <= backend.width();
@@ -316,6 +326,7 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
       }
       if (useHiZ) {
         backend.trackDepthWrites(nullptr);
+        backend.acceptDepth(false);
         hiz->update(tbx, tby, writes);
       }
     }

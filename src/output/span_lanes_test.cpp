@@ -1,0 +1,107 @@
+// The fast path's RGBA8 conversions per lane (span::toUNorm8, span::pack,
+// span::channel) against the reference path's, ColorTarget::write and read:
+// the same bytes and floats for every input class (NaN, infinities, signed
+// zeros, subnormals, the rounding ties k + 0.5 over 255 and their
+// neighbours, and a sweep over all float bit patterns).
+#include "output/span_lanes.hpp"
+
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace tessera::output {
+namespace {
+
+// The floats to convert: special values, the neighbourhood of every rounding
+// tie, and one bit pattern in 4093 of all 2^32.
+std::vector<float> conversionInputs() {
+  std::vector<float> v = {0.0f,
+                          -0.0f,
+                          1.0f,
+                          -1.0f,
+                          std::numeric_limits<float>::infinity(),
+                          -std::numeric_limits<float>::infinity(),
+                          std::numeric_limits<float>::quiet_NaN(),
+                          -std::numeric_limits<float>::quiet_NaN(),
+                          std::numeric_limits<float>::denorm_min(),
+                          -std::numeric_limits<float>::denorm_min(),
+                          std::numeric_limits<float>::min(),
+                          std::numeric_limits<float>::max(),
+                          std::numeric_limits<float>::lowest()};
+  for (int k = 0; k <= 255; ++k) {
+    float x = (float(k) + 0.5f) / 255.0f;
+    for (int i = 0; i < 8; ++i) x = std::nextafter(x, 0.0f);
+    for (int i = 0; i < 17; ++i, x = std::nextafter(x, 2.0f)) v.push_back(x);
+  }
+  for (uint64_t bits = 0; bits <= 0xffffffffu; bits += 4093)
+    v.push_back(std::bit_cast<float>(uint32_t(bits)));
+  return v;
+}
+
+uint8_t referenceByte(float c) {
+  ColorTarget target(1, 1);
+  target.write(0, 0, {c, c, c, c});
+  return uint8_t(target.pixel(0, 0)[0]);
+}
+
+template <int N> void expectBytesOfTheReference(const std::vector<float>& inputs) {
+  for (size_t i = 0; i < inputs.size(); i += N) {
+    Float<N> c;
+    for (int k = 0; k < N; ++k) c.set(k, inputs[std::min(i + size_t(k), inputs.size() - 1)]);
+    const span::WordsOf<N> bytes = span::toUNorm8<N>(c);
+    for (int k = 0; k < N; ++k) {
+      const float x = c[k];
+      ASSERT_EQ(bytes[k], referenceByte(x))
+          << "N = " << N << ", c = " << x << " (bits 0x" << std::hex << std::bit_cast<uint32_t>(x) << ")";
+    }
+  }
+}
+
+TEST(SpanLanes, ToUNorm8GivesColorTargetWritesBytesForEveryInputClass) {
+  const std::vector<float> inputs = conversionInputs();
+  expectBytesOfTheReference<4>(inputs);
+  expectBytesOfTheReference<8>(inputs);
+  expectBytesOfTheReference<16>(inputs);
+}
+
+TEST(SpanLanes, PackPutsEachChannelInItsByteAndChannelReadsItBackAsColorTargetRead) {
+  ColorTarget target(16, 16);
+  Vec4<Float<16>> c;
+  for (int k = 0; k < 16; ++k) {
+    c.x.set(k, float(k) / 15.0f);
+    c.y.set(k, 1.0f - float(k) / 15.0f);
+    c.z.set(k, float(k % 4) / 3.0f);
+    c.w.set(k, 0.5f);
+  }
+  const span::WordsOf<16> words = span::pack<16>(c);
+  for (int k = 0; k < 16; ++k) {
+    target.write(k, 0, {c.x[k], c.y[k], c.z[k], c.w[k]});
+    uint32_t stored;
+    std::memcpy(&stored, target.pixel(k, 0), 4);
+    EXPECT_EQ(words[k], stored) << "lane " << k;
+  }
+  // Every byte value, in every channel, reads back as ColorTarget::read's float.
+  for (int v = 0; v < 256; v += 16) {
+    span::WordsOf<16> w;
+    for (int k = 0; k < 16; ++k) {
+      const uint32_t b = uint32_t(v + k);
+      w[k] = b | (b << 8) | (b << 16) | (b << 24);
+      std::memcpy(target.pixel(k, 1), &w[k], 4);
+    }
+    for (int channel = 0; channel < 4; ++channel) {
+      const Float<16> f = span::channel<16>(w, channel);
+      for (int k = 0; k < 16; ++k) {
+        const Vec4f r = target.read(k, 1);
+        const float expected = channel == 0 ? r.x : channel == 1 ? r.y : channel == 2 ? r.z : r.w;
+        EXPECT_EQ(std::bit_cast<uint32_t>(f[k]), std::bit_cast<uint32_t>(expected))
+            << "byte " << v + k << ", channel " << channel;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tessera::output
