@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "output/depth_stencil.hpp"
+
 namespace tessera::output {
 namespace {
 
@@ -127,6 +129,40 @@ TEST(HierarchicalZ, ABlockCutByTheTargetEdgeIsCompleteWithItsPixelsInside) {
   hiz.update(1, 1, writes);
   EXPECT_EQ(hiz.get(1, 1).lo, kNear);
   EXPECT_EQ(hiz.get(1, 1).hi, kNear);
+}
+
+// rejectsBlock and acceptsBlock against the per-fragment comparison over a
+// small domain of words: a block is rejected exactly when no pair of an
+// incoming word in [triLo, triHi] and a stored word in [b.lo, b.hi] passes,
+// and accepted exactly when every pair passes.
+TEST(HierarchicalZ, RejectAndAcceptDecideABlockExactlyWhenEveryPairAgrees) {
+  constexpr uint32_t kWords = 6;
+  for (int o = 0; o <= int(CompareOp::Always); ++o) {
+    const CompareOp op = CompareOp(o);
+    for (uint32_t triLo = 0; triLo < kWords; ++triLo) {
+      for (uint32_t triHi = triLo; triHi < kWords; ++triHi) {
+        for (uint32_t lo = 0; lo < kWords; ++lo) {
+          for (uint32_t hi = lo; hi < kWords; ++hi) {
+            bool anyPass = false, allPass = true;
+            for (uint32_t a = triLo; a <= triHi; ++a) {
+              for (uint32_t b = lo; b <= hi; ++b) {
+                const bool pass = compare(op, a, b);
+                anyPass = anyPass || pass;
+                allPass = allPass && pass;
+              }
+            }
+            const DepthBounds bounds{lo, hi};
+            EXPECT_EQ(rejectsBlock(op, triLo, triHi, bounds), !anyPass)
+                << "op " << o << ", incoming [" << triLo << ", " << triHi << "], stored [" << lo << ", " << hi
+                << "]";
+            EXPECT_EQ(acceptsBlock(op, triLo, triHi, bounds), allPass)
+                << "op " << o << ", incoming [" << triLo << ", " << triHi << "], stored [" << lo << ", " << hi
+                << "]";
+          }
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
