@@ -346,7 +346,7 @@ template <int N> uint32_t FragmentBackend::testSpanDepth(int qx, int qy, Float<N
     // Every lane passes and is written: the stored words are not needed.
     if (state_.depth.writeEnable) {
       L::scatter(row0, row1, word);
-      if (tracked_) tracked_->add(span::blockWrites<N>(lanes, word, qx, qy));
+      if (tracked_) spanWrites_.add<N>(lanes, word, qx, qy);
     }
     return lanes;
   }
@@ -357,7 +357,7 @@ template <int N> uint32_t FragmentBackend::testSpanDepth(int qx, int qy, Float<N
   if (state_.depth.writeEnable && pass) {
     const typename L::Words written = L::select(pass, word, stored);
     L::scatter(row0, row1, written);
-    if (tracked_) tracked_->add(span::blockWrites<N>(pass, word, qx, qy));
+    if (tracked_) spanWrites_.add<N>(pass, word, qx, qy);
   }
   return pass;
 }

@@ -19,6 +19,7 @@
 #include <tessera/pipeline/stats.hpp>
 
 #include "output/hierarchical_z.hpp"
+#include "output/span_lanes.hpp"
 
 namespace tessera::output {
 
@@ -66,8 +67,13 @@ class alignas(64) FragmentBackend {
   uint32_t depthWord(float z) const;
   // Counts fragments that hierarchical Z rejected as depth failures.
   void rejectFragments(uint32_t count) { stats_.depthFailed += count; }
-  // While set, every depth word written is added to `w`.
-  void trackDepthWrites(BlockDepthWrites* w) { tracked_ = w; }
+  // While set, every depth word written is added to `w` (the spans' words
+  // when it is unset again).
+  void trackDepthWrites(BlockDepthWrites* w) {
+    if (tracked_) tracked_->add(spanWrites_.reduce());
+    tracked_ = w;
+    spanWrites_ = span::SpanDepthWrites();
+  }
   // While set, the spans' depth test passes every lane without reading the
   // buffer: hierarchical Z has shown (acceptsBlock) that the fragments of the
   // block being shaded all pass.
@@ -100,8 +106,13 @@ class alignas(64) FragmentBackend {
     uint32_t writeBytes = 0;                                  // the written channels' bytes
   };
   void resolveSpanTargets();
-  template <int N> uint32_t testSpanDepth(int qx, int qy, Float<N> depth, uint32_t lanes);
-  template <int N> void writeSpanColors(int qx, int qy, uint32_t live, const FragmentOutput<Float<N>>& out);
+  // Always inlined into shadeSpan, their one caller: called, each would pass
+  // its vectors of 8 or 16 lanes through memory on every span.
+  template <int N>
+  [[gnu::always_inline]] inline uint32_t testSpanDepth(int qx, int qy, Float<N> depth, uint32_t lanes);
+  template <int N>
+  [[gnu::always_inline]] inline void writeSpanColors(int qx, int qy, uint32_t live,
+                                                     const FragmentOutput<Float<N>>& out);
 
   const Framebuffer& fb_;
   const PipelineState& state_;
@@ -120,6 +131,7 @@ class alignas(64) FragmentBackend {
   uint32_t* spanDepth_ = nullptr;  // the depth words, width_ per row (spans with a depth test)
   bool spanDepthFloat_ = false;    // D32 words: the float's bits after encodeDepth's clamp
   BlockDepthWrites* tracked_ = nullptr;
+  span::SpanDepthWrites spanWrites_;  // the spans' part of *tracked_
   bool depthAccepted_ = false;
   bool fast_ = false;
   bool spans_ = false;

@@ -123,52 +123,68 @@ template <int N> uint32_t compareWords(CompareOp op, typename Lanes<N>::Words a,
   return Lanes<N>::bitsOf(m);
 }
 
-// The hierarchical-Z record of the words of lanes `bits` written by the span
-// at (qx, qy): their range and their pixels in the 8x8 block.
-template <int N> BlockDepthWrites blockWrites(uint32_t bits, typename Lanes<N>::Words words, int qx, int qy) {
-  using L = Lanes<N>;
-  using Row = typename L::Row;
-  // The lanes' least and greatest words, halving the vector at each step.
-  typename L::Words lo = L::select(bits, words, typename L::Words{} + ~0u);
-  typename L::Words hi = L::select(bits, words, typename L::Words{});
-  Row lo8, hi8;
-  if constexpr (N == 16) {
-    const Row a = __builtin_shufflevector(lo, lo, 0, 1, 2, 3, 4, 5, 6, 7);
-    const Row b = __builtin_shufflevector(lo, lo, 8, 9, 10, 11, 12, 13, 14, 15);
-    const Row c = __builtin_shufflevector(hi, hi, 0, 1, 2, 3, 4, 5, 6, 7);
-    const Row d = __builtin_shufflevector(hi, hi, 8, 9, 10, 11, 12, 13, 14, 15);
-    lo8 = a < b ? a : b;
-    hi8 = c > d ? c : d;
-  } else {
-    lo8 = __builtin_shufflevector(lo, lo, 0, 1, 2, 3);
-    const Row b = __builtin_shufflevector(lo, lo, 4, 5, 6, 7);
-    lo8 = lo8 < b ? lo8 : b;
-    hi8 = __builtin_shufflevector(hi, hi, 0, 1, 2, 3);
-    const Row d = __builtin_shufflevector(hi, hi, 4, 5, 6, 7);
-    hi8 = hi8 > d ? hi8 : d;
-  }
-  BlockDepthWrites w;
-  for (int i = 0; i < N / 2; ++i) {
-    w.lo = std::min(w.lo, lo8[i]);
-    w.hi = std::max(w.hi, hi8[i]);
-  }
-  // Quad q's lanes 4q, 4q + 1 (top row) and 4q + 2, 4q + 3 (bottom row).
-  uint32_t top, bottom;
+// The depth words the spans write into one block, kept lane-wise (8 lanes)
+// while the block is shaded and reduced to a BlockDepthWrites once, at its
+// end: a reduction across lanes per span would cost more than the span's
+// depth test.
+struct SpanDepthWrites {
+  using Row = simd::detail::VectorOf<uint32_t, 8>;
+  Row lo, hi;
+  uint64_t pixels = 0;
+  SpanDepthWrites() : lo(Row{} + ~0u), hi(Row{}) {}
+
+  // The words of lanes `bits` of the span at (qx, qy), and their pixels in
+  // the 8x8 block.
+  template <int N>
+  [[gnu::always_inline]] void add(uint32_t bits, typename Lanes<N>::Words words, int qx, int qy) {
+    using L = Lanes<N>;
+    const typename L::Words l = L::select(bits, words, typename L::Words{} + ~0u);
+    const typename L::Words h = L::select(bits, words, typename L::Words{});
+    if constexpr (N == 16) {
+      const Row a = __builtin_shufflevector(l, l, 0, 1, 2, 3, 4, 5, 6, 7);
+      const Row b = __builtin_shufflevector(l, l, 8, 9, 10, 11, 12, 13, 14, 15);
+      const Row c = __builtin_shufflevector(h, h, 0, 1, 2, 3, 4, 5, 6, 7);
+      const Row d = __builtin_shufflevector(h, h, 8, 9, 10, 11, 12, 13, 14, 15);
+      lo = lo < a ? lo : a;
+      lo = lo < b ? lo : b;
+      hi = hi > c ? hi : c;
+      hi = hi > d ? hi : d;
+    } else {
+      lo = lo < l ? lo : l;
+      hi = hi > h ? hi : h;
+    }
+    // Quad q's lanes 4q, 4q + 1 (top row) and 4q + 2, 4q + 3 (bottom row).
+    uint32_t top, bottom;
 #if defined(__BMI2__)
-  constexpr uint32_t kTop = N == 8 ? 0x33u : 0x3333u;
-  top = _pext_u32(bits, kTop);
-  bottom = _pext_u32(bits, kTop << 2);
+    constexpr uint32_t kTop = N == 8 ? 0x33u : 0x3333u;
+    top = _pext_u32(bits, kTop);
+    bottom = _pext_u32(bits, kTop << 2);
 #else
-  top = bottom = 0;
-  for (int q = 0; q < N / 4; ++q) {
-    top |= ((bits >> (4 * q)) & 3u) << (2 * q);
-    bottom |= ((bits >> (4 * q + 2)) & 3u) << (2 * q);
-  }
+    top = bottom = 0;
+    for (int q = 0; q < N / 4; ++q) {
+      top |= ((bits >> (4 * q)) & 3u) << (2 * q);
+      bottom |= ((bits >> (4 * q + 2)) & 3u) << (2 * q);
+    }
 #endif
-  const int shift = (qy % kBlockSize) * kBlockSize + qx % kBlockSize;
-  w.pixels = (uint64_t(top) | uint64_t(bottom) << kBlockSize) << shift;
-  return w;
-}
+    const int shift = (qy % kBlockSize) * kBlockSize + qx % kBlockSize;
+    pixels |= (uint64_t(top) | uint64_t(bottom) << kBlockSize) << shift;
+  }
+
+  // The range of every word added and their pixels; nothing added: none.
+  BlockDepthWrites reduce() const {
+    using Half = simd::detail::VectorOf<uint32_t, 4>;
+    const Half l4a = __builtin_shufflevector(lo, lo, 0, 1, 2, 3),
+               l4b = __builtin_shufflevector(lo, lo, 4, 5, 6, 7);
+    const Half h4a = __builtin_shufflevector(hi, hi, 0, 1, 2, 3),
+               h4b = __builtin_shufflevector(hi, hi, 4, 5, 6, 7);
+    const Half l4 = l4a < l4b ? l4a : l4b, h4 = h4a > h4b ? h4a : h4b;
+    BlockDepthWrites w;
+    w.lo = std::min(std::min(l4[0], l4[1]), std::min(l4[2], l4[3]));
+    w.hi = std::max(std::max(h4[0], h4[1]), std::max(h4[2], h4[3]));
+    w.pixels = pixels;
+    return w;
+  }
+};
 
 template <int N> uint32_t quadsWithLanes(uint32_t bits) {
   uint32_t n = 0;

@@ -189,13 +189,22 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
 
   const bool useHiZ = hiz && backend.hierarchicalZ();
   DepthRange range{};
+  bool tileRejected = false;
   if (useHiZ) {
     range = depthRange(t, backend);
     // The triangle covers all of r and fails against the whole tile's
     // bounds. Counted as the blocks would be.
-    if (inside && output::rejectsBlock(backend.depthCompare(), range.lo, range.hi, hiz->tile())) {
-      const uint64_t blocksX = uint64_t((r.x1 - 1) / kBlockSize - r.x0 / kBlockSize + 1);
-      const uint64_t blocksY = uint64_t((r.y1 - 1) / kBlockSize - r.y0 / kBlockSize + 1);
+    // The triangle fails against the whole tile's bounds. It covers all of
+    // r: counted as the blocks would be. Else only its covered blocks are
+    // found and counted, without a look at their bounds. The tile's bounds
+    // are asked for only where r spans a quarter of the tile or more: they
+    // cost a pass over every block the first time.
+    const uint64_t blocksX = uint64_t((r.x1 - 1) / kBlockSize - r.x0 / kBlockSize + 1);
+    const uint64_t blocksY = uint64_t((r.y1 - 1) / kBlockSize - r.y0 / kBlockSize + 1);
+    const bool wide = blocksX * blocksY >= uint64_t(output::kTileBlocks * output::kTileBlocks / 4);
+    tileRejected =
+        (inside || wide) && output::rejectsBlock(backend.depthCompare(), range.lo, range.hi, hiz->tile());
+    if (inside && tileRejected) {
       stats.blocksRasterized += blocksX * blocksY;
       stats.blocksRejectedHiZ += blocksX * blocksY;
       backend.rejectFragments(uint32_t((r.x1 - r.x0) * (r.y1 - r.y0)));
@@ -242,7 +251,9 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
 
       // Coverage of the block, bit (y - by) * 8 + (x - bx).
       uint64_t mask = 0;
-      if (blockInside) {
+      if (blockInside && x1 - x0 == kBlockSize && y1 - y0 == kBlockSize) {
+        mask = ~uint64_t(0);
+      } else if (blockInside) {
         const uint64_t row = ((1ull << (x1 - x0)) - 1) << (x0 - bx);
         for (int y = y0; y < y1; ++y) mask |= row << ((y - by) * kBlockSize);
       } else {
@@ -259,7 +270,8 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
       ++stats.blocksRasterized;
 
       const int tbx = (bx - tile.x0) / kBlockSize, tby = (by - tile.y0) / kBlockSize;
-      if (useHiZ && output::rejectsBlock(backend.depthCompare(), range.lo, range.hi, hiz->get(tbx, tby))) {
+      if (tileRejected ||
+          (useHiZ && output::rejectsBlock(backend.depthCompare(), range.lo, range.hi, hiz->get(tbx, tby)))) {
         ++stats.blocksRejectedHiZ;
         backend.rejectFragments(uint32_t(std::popcount(mask)));
         continue;

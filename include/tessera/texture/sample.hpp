@@ -230,6 +230,34 @@ template <int N>
   return r;
 }
 
+// The 32-bit words at base + 4 index[i] and base + 4 index[i] + 4 (the texel
+// to the right of each), loaded as one 64-bit word per lane: half the
+// elements of two gathers of words, the same bytes.
+template <int N>
+[[gnu::always_inline]] inline void gatherWordPairs(const uint8_t* base, simd::Int<N> index,
+                                                   simd::Int<N>& left, simd::Int<N>& right) {
+#if defined(__AVX512F__)
+  if constexpr (N == 16) {
+    using V8 = simd::detail::VectorOf<int32_t, 8>;
+    using Q = simd::detail::VectorOf<int32_t, 16>;
+    const __m512i zero = _mm512_setzero_si512();
+    // Masked gathers: GCC 12 warns of the unmasked forms' undefined source.
+    const Q a = Q(_mm512_mask_i32gather_epi64(
+        zero, 0xff, __m256i(V8(__builtin_shufflevector(index.v, index.v, 0, 1, 2, 3, 4, 5, 6, 7))), base, 4));
+    const Q b = Q(_mm512_mask_i32gather_epi64(
+        zero, 0xff, __m256i(V8(__builtin_shufflevector(index.v, index.v, 8, 9, 10, 11, 12, 13, 14, 15))),
+        base, 4));
+    left = simd::Int<N>::fromVector(
+        __builtin_shufflevector(a, b, 0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30));
+    right = simd::Int<N>::fromVector(
+        __builtin_shufflevector(a, b, 1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31));
+    return;
+  }
+#endif
+  left = gatherWords<N>(base, index);
+  right = gatherWords<N>(base + 4, index);
+}
+
 // Texel addressing of one RGBA8 level for all lanes at once: the level's layer, its size and (for power-of-
 // two sizes with repeat addressing, the common case) the wrap as a mask. Other address modes wrap per lane.
 template <class F> struct Rgba8Level {
@@ -565,7 +593,14 @@ template <class F>
   const IntT<F> x0 = toIntClamped(fu), y0 = toIntClamped(fv);
   const IntT<F> xa = lv.wrapX(x0, smp), xb = lv.wrapX(x0 + IntT<F>(1), smp);
   const IntT<F> ya = lv.wrapY(y0, smp), yb = lv.wrapY(y0 + IntT<F>(1), smp);
-  const IntT<F> t00 = lv.load(xa, ya), t10 = lv.load(xb, ya), t01 = lv.load(xa, yb), t11 = lv.load(xb, yb);
+  IntT<F> t00, t10, t01, t11;
+  if (simd::all(xb == xa + IntT<F>(1))) {
+    // The right taps are the left taps' neighbours in memory in every lane.
+    gatherWordPairs(lv.base, ya * IntT<F>(lv.pitch) + xa, t00, t10);
+    gatherWordPairs(lv.base, yb * IntT<F>(lv.pitch) + xa, t01, t11);
+  } else {
+    t00 = lv.load(xa, ya), t10 = lv.load(xb, ya), t01 = lv.load(xa, yb), t11 = lv.load(xb, yb);
+  }
   // Opaque footprints (every tap's alpha 255) filter to exactly 1: lerp(1, 1, w) = 1 + 0 w, w finite.
   const bool opaque = simd::all(((t00 & t10 & t01 & t11) >> 24) == IntT<F>(-1));
   return {bilerpRgba8<F>(t00, t10, t01, t11, wx, wy, 0), bilerpRgba8<F>(t00, t10, t01, t11, wx, wy, 1),
