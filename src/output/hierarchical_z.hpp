@@ -76,7 +76,7 @@ struct BlockDepthWrites {
   void add(uint32_t w, int x, int y) {
     lo = std::min(lo, w);
     hi = std::max(hi, w);
-    pixels |= uint64_t(1) << ((y % kBlockSize) * kBlockSize + x % kBlockSize);
+    pixels |= uint64_t(1) << ((y & (kBlockSize - 1)) * kBlockSize + (x & (kBlockSize - 1)));  // x, y >= 0
   }
   void add(const BlockDepthWrites& w) {
     lo = std::min(lo, w.lo);

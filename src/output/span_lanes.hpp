@@ -7,10 +7,11 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <cstring>
 
-#if defined(__BMI2__)
+#if defined(__BMI2__) || defined(__AVX512F__)
 #include <immintrin.h>
 #endif
 
@@ -69,18 +70,36 @@ template <int N> struct Lanes {
 
   // All-ones words in the lanes set in `bits`.
   static Words laneWords(uint32_t bits) {
+#if defined(__AVX512DQ__) && defined(__AVX512VL__)
+    // One instruction from a mask register.
+    if constexpr (N == 16) {
+      return Words(_mm512_movm_epi32(__mmask16(bits)));
+    } else {
+      return Words(_mm256_movm_epi32(__mmask8(bits)));
+    }
+#else
     Words iota;
     for (int i = 0; i < N; ++i) iota[i] = uint32_t(i);
     return -((Words{} + bits) >> iota & 1u);
+#endif
   }
   static Words select(uint32_t bits, Words a, Words b) {
     const Words m = laneWords(bits);
     return (a & m) | (b & ~m);
   }
+  // The lanes' top bits.
   static uint32_t bitsOf(Words mask) {
+#if defined(__AVX512DQ__) && defined(__AVX512VL__)
+    if constexpr (N == 16) {
+      return uint32_t(_mm512_movepi32_mask(__m512i(mask)));
+    } else {
+      return uint32_t(_mm256_movepi32_mask(__m256i(mask)));
+    }
+#else
     uint32_t r = 0;
     for (int i = 0; i < N; ++i) r |= (mask[i] >> 31) << i;
     return r;
+#endif
   }
 };
 
@@ -166,7 +185,8 @@ struct SpanDepthWrites {
       bottom |= ((bits >> (4 * q + 2)) & 3u) << (2 * q);
     }
 #endif
-    const int shift = (qy % kBlockSize) * kBlockSize + qx % kBlockSize;
+    // qx, qy >= 0: the masks are their remainders by 8 (a signed % is longer).
+    const int shift = (qy & (kBlockSize - 1)) * kBlockSize + (qx & (kBlockSize - 1));
     pixels |= (uint64_t(top) | uint64_t(bottom) << kBlockSize) << shift;
   }
 
@@ -187,9 +207,9 @@ struct SpanDepthWrites {
 };
 
 template <int N> uint32_t quadsWithLanes(uint32_t bits) {
-  uint32_t n = 0;
-  for (int q = 0; q < N / 4; ++q) n += ((bits >> (4 * q)) & 15u) != 0;
-  return n;
+  // Bit 4q of `any` is set where quad q has a lane.
+  const uint32_t any = (bits | bits >> 1 | bits >> 2 | bits >> 3) & (N == 8 ? 0x11u : 0x1111u);
+  return uint32_t(std::popcount(any));
 }
 
 template <class F> Vec4<F> clamp01(const Vec4<F>& c) {
