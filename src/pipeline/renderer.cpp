@@ -193,7 +193,6 @@ class DrawContext {
       binned_ = true;
       batch_.reserve(size_t(kTriangleBatch));
       if (pool && pool->threadCount() > 1) pool_ = pool;
-      if (scratch_.batch.size() < size_t(kTriangleBatch)) scratch_.batch.resize(size_t(kTriangleBatch));
     }
     if (fast && pool && pool->threadCount() > 1) vertexPool_ = pool;
     shadeAhead_ = fast;
@@ -503,6 +502,9 @@ class DrawContext {
     if (sink.part) {
       b = &sink.part->next();
     } else if (binned_) {
+      // Allocated on first use: the parallel front end sets up into its
+      // parts instead, and 4096 value-initialised triangles are 2.6 MB.
+      if (scratch_.batch.size() < size_t(kTriangleBatch)) scratch_.batch.resize(size_t(kTriangleBatch));
       b = &scratch_.batch[batchSize_];
     }
     setup::TriangleSetup& t = b ? b->setup : local;

@@ -16,7 +16,7 @@ void checkAddress(const char* field, AddressMode mode) {
 }
 }  // namespace
 
-void Sampler::validate() const {
+void Sampler::throwInvalid() const {
   if (unsigned(minFilter) > unsigned(Filter::Linear))
     invalid("minFilter " + std::to_string(int(minFilter)) + " is not a Filter");
   if (unsigned(magFilter) > unsigned(Filter::Linear))
@@ -39,6 +39,7 @@ void Sampler::validate() const {
   if (minLod != minLod) invalid("minLod is NaN");
   if (maxLod != maxLod) invalid("maxLod is NaN");
   if (minLod > maxLod) invalid("minLod " + std::to_string(minLod) + " > maxLod " + std::to_string(maxLod));
+  invalid("no field is invalid (isValid and throwInvalid disagree)");
 }
 
 Sampler Sampler::nearest(AddressMode mode) {

@@ -42,8 +42,22 @@ struct Sampler {
   CompareOp compareOp = CompareOp::LessOrEqual;
 
   // Throws tessera::Error(InvalidArgument) naming the field: an enum out of range, maxAnisotropy
-  // outside [1, 16] or NaN, |lodBias| > 16, a NaN LOD bound, or minLod > maxLod.
-  void validate() const;
+  // outside [1, 16] or NaN, |lodBias| > 16, a NaN LOD bound, or minLod > maxLod. Inline: every
+  // lookup calls it, and the message is built only for an invalid sampler.
+  void validate() const {
+    if (!isValid()) throwInvalid();
+  }
+  bool isValid() const {
+    auto address = [](AddressMode m) { return unsigned(m) <= unsigned(AddressMode::MirrorClampToEdge); };
+    return unsigned(minFilter) <= unsigned(Filter::Linear) &&
+           unsigned(magFilter) <= unsigned(Filter::Linear) &&
+           unsigned(mipFilter) <= unsigned(MipFilter::Linear) && address(addressU) && address(addressV) &&
+           address(addressW) && unsigned(compareOp) <= unsigned(CompareOp::Always) && maxAnisotropy >= 1.0f &&
+           maxAnisotropy <= kMaxSamplerAnisotropy && lodBias >= -kMaxLodBias && lodBias <= kMaxLodBias &&
+           minLod == minLod && maxLod == maxLod && minLod <= maxLod;
+  }
+  // The error for the first invalid field.
+  [[noreturn]] void throwInvalid() const;
 
   // Common setups.
   static Sampler nearest(AddressMode mode = AddressMode::Repeat);   // no mipmaps, NEAREST
