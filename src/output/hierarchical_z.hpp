@@ -34,6 +34,27 @@ struct DepthBounds {
   uint32_t lo = 0, hi = 0;  // every stored word w of the block has lo <= w <= hi
 };
 
+// The least lane of `lo` and the greatest of `hi`, by halving in registers:
+// reading the lanes back one by one goes through the stack, and each such
+// load of a vector just stored stalls store forwarding.
+using BlockRowWords = simd::detail::VectorOf<uint32_t, kBlockSize>;
+[[gnu::always_inline]] inline DepthBounds laneRange(BlockRowWords lo, BlockRowWords hi) {
+  using W4 = simd::detail::VectorOf<uint32_t, 4>;
+  W4 l = __builtin_shufflevector(lo, lo, 0, 1, 2, 3), l2 = __builtin_shufflevector(lo, lo, 4, 5, 6, 7);
+  W4 h = __builtin_shufflevector(hi, hi, 0, 1, 2, 3), h2 = __builtin_shufflevector(hi, hi, 4, 5, 6, 7);
+  l = l < l2 ? l : l2;
+  h = h > h2 ? h : h2;
+  l2 = __builtin_shufflevector(l, l, 2, 3, 0, 1);
+  h2 = __builtin_shufflevector(h, h, 2, 3, 0, 1);
+  l = l < l2 ? l : l2;
+  h = h > h2 ? h : h2;
+  l2 = __builtin_shufflevector(l, l, 1, 0, 3, 2);
+  h2 = __builtin_shufflevector(h, h, 1, 0, 3, 2);
+  l = l < l2 ? l : l2;
+  h = h > h2 ? h : h2;
+  return {l[0], h[0]};
+}
+
 // Whether no fragment with a depth word in [triLo, triHi] can pass `op`
 // against any stored word in `b` (incoming OP stored passes).
 inline bool rejectsBlock(CompareOp op, uint32_t triLo, uint32_t triHi, DepthBounds b) {
@@ -185,17 +206,15 @@ class TileDepthBounds {
     const int px1 = std::min(px0 + kBlockSize, ds_->width()), py1 = std::min(py0 + kBlockSize, ds_->height());
     if (px1 - px0 == kBlockSize) {
       // A whole block row is one vector: min and max lane-wise, then across.
-      using Row = simd::detail::VectorOf<uint32_t, kBlockSize>;
-      Row lo{}, hi{};
+      BlockRowWords lo{}, hi{};
       lo += ~0u;
       for (int y = py0; y < py1; ++y) {
-        Row w;
+        BlockRowWords w;
         std::memcpy(&w, ds_->depthRow(y) + px0, sizeof(w));
         lo = lo < w ? lo : w;
         hi = hi > w ? hi : w;
       }
-      for (int k = 0; k < kBlockSize; ++k) b = {std::min(b.lo, lo[k]), std::max(b.hi, hi[k])};
-      return b;
+      return laneRange(lo, hi);
     }
     for (int y = py0; y < py1; ++y) {
       const uint32_t* row = ds_->depthRow(y);

@@ -147,7 +147,7 @@ template <int N> uint32_t compareWords(CompareOp op, typename Lanes<N>::Words a,
 // end: a reduction across lanes per span would cost more than the span's
 // depth test.
 struct SpanDepthWrites {
-  using Row = simd::detail::VectorOf<uint32_t, 8>;
+  using Row = BlockRowWords;
   Row lo, hi;
   uint64_t pixels = 0;
   SpanDepthWrites() : lo(Row{} + ~0u), hi(Row{}) {}
@@ -192,15 +192,10 @@ struct SpanDepthWrites {
 
   // The range of every word added and their pixels; nothing added: none.
   BlockDepthWrites reduce() const {
-    using Half = simd::detail::VectorOf<uint32_t, 4>;
-    const Half l4a = __builtin_shufflevector(lo, lo, 0, 1, 2, 3),
-               l4b = __builtin_shufflevector(lo, lo, 4, 5, 6, 7);
-    const Half h4a = __builtin_shufflevector(hi, hi, 0, 1, 2, 3),
-               h4b = __builtin_shufflevector(hi, hi, 4, 5, 6, 7);
-    const Half l4 = l4a < l4b ? l4a : l4b, h4 = h4a > h4b ? h4a : h4b;
+    const DepthBounds range = laneRange(lo, hi);
     BlockDepthWrites w;
-    w.lo = std::min(std::min(l4[0], l4[1]), std::min(l4[2], l4[3]));
-    w.hi = std::max(std::max(h4[0], h4[1]), std::max(h4[2], h4[3]));
+    w.lo = range.lo;
+    w.hi = range.hi;
     w.pixels = pixels;
     return w;
   }

@@ -192,18 +192,17 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
   bool tileRejected = false;
   if (useHiZ) {
     range = depthRange(t, backend);
-    // The triangle covers all of r and fails against the whole tile's
-    // bounds. Counted as the blocks would be.
-    // The triangle fails against the whole tile's bounds. It covers all of
-    // r: counted as the blocks would be. Else only its covered blocks are
-    // found and counted, without a look at their bounds. The tile's bounds
-    // are asked for only where r spans a quarter of the tile or more: they
-    // cost a pass over every block the first time.
+    // The triangle fails against the whole tile's bounds. Where it covers
+    // all of r, counted as the blocks would be; else only its covered blocks
+    // are found and counted, without a look at their bounds. The tile's
+    // bounds are asked for only where r spans a quarter of the tile or more:
+    // they cost a pass over all 64 blocks whenever a write has changed them
+    // (a dense mesh's one-pixel triangles, "inside" their one-pixel r, would
+    // pay it every time).
     const uint64_t blocksX = uint64_t((r.x1 - 1) / kBlockSize - r.x0 / kBlockSize + 1);
     const uint64_t blocksY = uint64_t((r.y1 - 1) / kBlockSize - r.y0 / kBlockSize + 1);
     const bool wide = blocksX * blocksY >= uint64_t(output::kTileBlocks * output::kTileBlocks / 4);
-    tileRejected =
-        (inside || wide) && output::rejectsBlock(backend.depthCompare(), range.lo, range.hi, hiz->tile());
+    tileRejected = wide && output::rejectsBlock(backend.depthCompare(), range.lo, range.hi, hiz->tile());
     if (inside && tileRejected) {
       stats.blocksRasterized += blocksX * blocksY;
       stats.blocksRejectedHiZ += blocksX * blocksY;
