@@ -269,8 +269,9 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
       ++stats.blocksRasterized;
 
       const int tbx = (bx - tile.x0) / kBlockSize, tby = (by - tile.y0) / kBlockSize;
+      const output::DepthBounds bounds = useHiZ && !tileRejected ? hiz->get(tbx, tby) : output::DepthBounds{};
       if (tileRejected ||
-          (useHiZ && output::rejectsBlock(backend.depthCompare(), range.lo, range.hi, hiz->get(tbx, tby)))) {
+          (useHiZ && output::rejectsBlock(backend.depthCompare(), range.lo, range.hi, bounds))) {
         ++stats.blocksRejectedHiZ;
         backend.rejectFragments(uint32_t(std::popcount(mask)));
         continue;
@@ -279,8 +280,7 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
       output::BlockDepthWrites writes;
       if (useHiZ) {
         backend.trackDepthWrites(&writes);
-        backend.acceptDepth(
-            output::acceptsBlock(backend.depthCompare(), range.lo, range.hi, hiz->get(tbx, tby)));
+        backend.acceptDepth(output::acceptsBlock(backend.depthCompare(), range.lo, range.hi, bounds));
       }
       const int qx0 = x0 & ~1, qy0 = y0 & ~1;
       // The block's rows of quads as spans: every pixel of the rows lies in the targets.
