@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -106,6 +107,38 @@ TEST(CliBench, SphereSetsW4sTriangleCount) {
     EXPECT_EQ(refused.exitCode, 2) << bad;
     EXPECT_NE(refused.out.find("--sphere"), std::string::npos) << bad << ": " << refused.out;
   }
+}
+
+// --tile-memory picks where the fast path renders a tile; the stats show it, and the image is the same.
+TEST(CliBench, TileMemoryModesGiveTheSameImage) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tessera_cli_tile_memory_test";
+  std::filesystem::remove_all(dir);
+  auto tiles = [](const std::string& stats) {
+    const std::string key = "tiles_in_tile_memory ";
+    const size_t at = stats.find(key);
+    return at == std::string::npos ? -1L : std::strtol(stats.c_str() + at + key.size(), nullptr, 10);
+  };
+  std::vector<tessera::Image8> images;
+  for (const char* mode : {"always", "never", "auto"}) {
+    const std::string out = (dir / mode).string();
+    const RunResult r =
+        run(std::string("bench W2 --frames 1 --warmup 0 --size 192x128 --threads 2 --stats ") +
+            "--tile-memory " + mode + " --out '" + out + "' 2>&1");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    const long n = tiles(r.out);
+    if (std::string(mode) == "never") {
+      EXPECT_EQ(n, 0) << r.out;
+    } else {
+      EXPECT_EQ(n, 6) << mode << ": " << r.out;  // 3 x 2 tiles, each under W2's 32 full-screen triangles
+    }
+    images.push_back(tessera::readPng(out + "/W2.png"));
+  }
+  EXPECT_TRUE(images[0] == images[1]);
+  EXPECT_TRUE(images[0] == images[2]);
+  std::filesystem::remove_all(dir);
+  const RunResult bad = run("bench W2 --frames 1 --tile-memory sometimes 2>&1");
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.out.find("--tile-memory"), std::string::npos) << bad.out;
 }
 
 TEST(CliBench, UnknownOrMissingWorkloadsExit2) {

@@ -25,18 +25,26 @@ struct Config {
   RenderPath path;
   int lanes;
   int threads;
+  TileMemoryMode tileMemory = TileMemoryMode::Auto;
   std::string name() const {
+    const char* tiles[] = {"auto", "always", "never"};
     return std::string(path == RenderPath::Fast ? "fast" : "reference") + " lanes=" + std::to_string(lanes) +
-           " threads=" + std::to_string(threads);
+           " threads=" + std::to_string(threads) + " tile memory=" + tiles[int(tileMemory)];
   }
 };
-const Config kConfigs[] = {{RenderPath::Fast, 4, 1}, {RenderPath::Fast, 8, 1},  {RenderPath::Fast, 16, 1},
-                           {RenderPath::Fast, 8, 3}, {RenderPath::Fast, 16, 2}, {RenderPath::Fast, 4, 8}};
+const Config kConfigs[] = {{RenderPath::Fast, 4, 1},
+                           {RenderPath::Fast, 8, 1},
+                           {RenderPath::Fast, 16, 1},
+                           {RenderPath::Fast, 8, 3},
+                           {RenderPath::Fast, 16, 2},
+                           {RenderPath::Fast, 4, 8},
+                           {RenderPath::Fast, 16, 1, TileMemoryMode::Always},
+                           {RenderPath::Fast, 8, 3, TileMemoryMode::Never}};
 
 // The statistics both paths keep (the fast path's tile and block counters dropped).
 std::string sharedStats(const PipelineStats& s) {
   PipelineStats c = s;
-  c.tilesTouched = c.blocksRasterized = c.blocksRejectedHiZ = 0;
+  c.tilesTouched = c.tilesInTileMemory = c.blocksRasterized = c.blocksRejectedHiZ = 0;
   return c.toString();
 }
 
@@ -48,6 +56,8 @@ struct Frame {
   std::string stats;
   uint64_t blocksRejected = 0;
   uint64_t blocksRasterized = 0;
+  uint64_t tilesTouched = 0;
+  uint64_t tilesInTileMemory = 0;
 };
 
 void expectSame(const Frame& reference, const Frame& f, const std::string& what) {
@@ -73,12 +83,25 @@ struct DiscardDepthFs {
   }
 };
 
+// Two outputs, for one target bound to two colour slots: the second slot's
+// writes land on (and blend with) the first's.
+struct TwoOutputsFs {
+  static constexpr int kColorOutputs = 2;
+  template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
+    out.colors[0] = Vec4<F>(in.varyings[0], in.varyings[1], in.varyings[2], in.varyings[3]);
+    out.colors[1] = Vec4<F>(in.varyings[2], in.varyings[0], in.varyings[1], F(0.5f));
+  }
+};
+
 struct SceneOptions {
   int width = 203, height = 151;  // odd: quads and spans hang over the right and bottom edges
   ColorFormat colorFormat = ColorFormat::RGBA8_UNorm;
   DepthFormat depthFormat = DepthFormat::D32_Float;
   CompareOp compare = CompareOp::Less;
-  bool stencil = false;
+  bool stencil = false;      // a stencil test (D24S8)
+  uint8_t clearStencil = 0;  // the stencil plane's clear value
+  bool depthWrite = true;
+  bool aliasedSlots = false;  // the colour target in slots 0 and 1, written by TwoOutputsFs
   bool blend = true;
   bool discard = false;
   uint8_t writeMask = kWriteAll;
@@ -144,9 +167,11 @@ Frame renderRandom(const SceneOptions& o, const Config& c) {
   ColorTarget color(o.width, o.height, o.colorFormat);
   DepthStencilTarget ds(o.width, o.height, o.stencil ? DepthFormat::D24_UNorm_S8_UInt : o.depthFormat);
   color.clear({0.2f, 0.3f, 0.4f, 1.0f});
-  ds.clear(o.compare == CompareOp::Greater || o.compare == CompareOp::GreaterOrEqual ? 0.0f : 1.0f, 0);
+  ds.clear(o.compare == CompareOp::Greater || o.compare == CompareOp::GreaterOrEqual ? 0.0f : 1.0f,
+           o.clearStencil);
   PipelineState state;
   state.depth.testEnable = true;
+  state.depth.writeEnable = o.depthWrite;
   state.depth.compare = o.compare;
   if (o.stencil) {
     state.stencil.enable = true;
@@ -164,11 +189,13 @@ Frame renderRandom(const SceneOptions& o, const Config& c) {
   }
   b.enable = o.blend;
   b.writeMask = o.writeMask;
+  state.blend.targets[1] = b;
   state.blend.constant = {0.3f, 0.6f, 0.1f, 0.45f};
 
   Renderer renderer(c.threads);
   renderer.setPath(c.path);
   renderer.setLaneWidth(c.lanes);
+  renderer.setTileMemory(c.tileMemory);
   state.primitiveRestart = o.restart;
   DrawArgs args;
   if (o.indexType) {
@@ -179,13 +206,17 @@ Frame renderRandom(const SceneOptions& o, const Config& c) {
   ColorVs vs;
   ColorFs fs;
   DiscardDepthFs discardFs;
-  const ShaderSet shaders = o.discard ? bindShaders(vs, discardFs) : bindShaders(vs, fs);
+  TwoOutputsFs twoFs;
+  const ShaderSet shaders = o.aliasedSlots ? bindShaders(vs, twoFs)
+                            : o.discard    ? bindShaders(vs, discardFs)
+                                           : bindShaders(vs, fs);
+  const Framebuffer fb = o.aliasedSlots ? Framebuffer{{&color, &color}, &ds} : Framebuffer{{&color}, &ds};
   // Two draws: the second starts from the first's depth (HiZ bounds are per draw).
   args.count = total / 2 / 3 * 3;
-  renderer.draw({{&color}, &ds}, state, inputs, shaders, args);
+  renderer.draw(fb, state, inputs, shaders, args);
   args.first = args.count;
   args.count = total - args.first;
-  renderer.draw({{&color}, &ds}, state, inputs, shaders, args);
+  renderer.draw(fb, state, inputs, shaders, args);
 
   Frame f;
   f.color = color.toRGBA8();
@@ -201,6 +232,8 @@ Frame renderRandom(const SceneOptions& o, const Config& c) {
   }
   f.stats = sharedStats(renderer.stats());
   f.blocksRejected = renderer.stats().blocksRejectedHiZ;
+  f.tilesTouched = renderer.stats().tilesTouched;
+  f.tilesInTileMemory = renderer.stats().tilesInTileMemory;
   return f;
 }
 
@@ -327,6 +360,60 @@ TEST(FastPath, EvenTargetsUseSpansAndMatch) {
   expectAllConfigsMatch(o);
 }
 
+// Tile memory holds a tile's colour and depth words while its triangles are
+// shaded: loaded from the targets (the second draw) or filled with their
+// pending clear (the first), written back once. Allowed tiles only: none with
+// a stencil test, none whose quads the target's odd right or bottom edge
+// cuts; each must give the reference path's bits.
+TEST(FastPath, TileMemoryHoldsTheTilesItMayAndMatches) {
+  auto expectTiles = [](const SceneOptions& o, bool all, bool some, const std::string& what) {
+    SCOPED_TRACE(what);
+    const Frame reference = renderRandom(o, {RenderPath::Reference, 4, 1});
+    for (const Config& c : {Config{RenderPath::Fast, 16, 1, TileMemoryMode::Always},
+                            Config{RenderPath::Fast, 8, 3, TileMemoryMode::Always},
+                            Config{RenderPath::Fast, 4, 2, TileMemoryMode::Always}}) {
+      const Frame f = renderRandom(o, c);
+      expectSame(reference, f, c.name());
+      if (all) EXPECT_EQ(f.tilesInTileMemory, f.tilesTouched) << c.name();
+      if (some) {
+        EXPECT_GT(f.tilesInTileMemory, 0u) << c.name();
+      } else {
+        EXPECT_EQ(f.tilesInTileMemory, 0u) << c.name();
+      }
+      if (some && !all) EXPECT_LT(f.tilesInTileMemory, f.tilesTouched) << c.name();
+    }
+    const Frame never = renderRandom(o, {RenderPath::Fast, 16, 2, TileMemoryMode::Never});
+    expectSame(reference, never, "never");
+    EXPECT_EQ(never.tilesInTileMemory, 0u);
+  };
+  SceneOptions even;
+  even.width = 256;
+  even.height = 130;  // a bottom row of tiles two pixels high
+  expectTiles(even, true, true, "even target");
+  expectTiles({}, false, true, "odd target: the right column and bottom row in place");
+  SceneOptions stencilPlane = even;  // D24S8 without a stencil test: its stencil clear is not in tile memory
+  stencilPlane.depthFormat = DepthFormat::D24_UNorm_S8_UInt;
+  stencilPlane.clearStencil = 0x5a;
+  expectTiles(stencilPlane, true, true, "D24S8 without a stencil test");
+  SceneOptions noDepthWrites = even;
+  noDepthWrites.depthWrite = false;
+  expectTiles(noDepthWrites, true, true, "depth writes off");
+  SceneOptions masked = even;
+  masked.writeMask = kWriteG | kWriteA;
+  masked.blend = false;
+  expectTiles(masked, true, true, "colour write mask");
+  SceneOptions stencil = even;
+  stencil.stencil = true;
+  expectTiles(stencil, false, false, "stencil test: in place");
+  SceneOptions floats = even;
+  floats.colorFormat = ColorFormat::RGBA32_Float;
+  floats.triangles = 500;
+  expectTiles(floats, false, false, "float colour: in place");
+  SceneOptions aliased = even;
+  aliased.aliasedSlots = true;
+  expectTiles(aliased, false, false, "one target in two slots: in place");
+}
+
 TEST(FastPath, HierarchicalZRejectsBlocksOfOccludedTriangles) {
   // Opaque, constant-depth triangles from front to back: later ones lie behind
   // the depth already written, whole blocks at a time.
@@ -348,6 +435,7 @@ Frame renderWorkload(const std::string& id, const Config& c) {
   w->setThreads(c.threads);
   w->renderer().setPath(c.path);
   w->renderer().setLaneWidth(c.lanes);
+  w->renderer().setTileMemory(c.tileMemory);
   w->renderFrame();
   Frame f;
   f.color = w->color().toRGBA8();
@@ -357,6 +445,8 @@ Frame renderWorkload(const std::string& id, const Config& c) {
   f.stats = sharedStats(w->stats());
   f.blocksRejected = w->stats().blocksRejectedHiZ;
   f.blocksRasterized = w->stats().blocksRasterized;
+  f.tilesTouched = w->stats().tilesTouched;
+  f.tilesInTileMemory = w->stats().tilesInTileMemory;
   return f;
 }
 
@@ -377,6 +467,17 @@ TEST(FastPath, W1RejectsTheHiddenQuadsByBlocks) {
     ASSERT_EQ(f.blocksRasterized % 16, 0u);
     EXPECT_EQ(f.blocksRejected, f.blocksRasterized / 16 * 15) << threads << " threads";
   }
+}
+
+// Auto renders in tile memory where a tile's triangles cover it about twice
+// over (W1's 16 full-screen quads), in place where they cover little of it
+// (W4's small triangles, a batch of 4096 at a time).
+TEST(FastPath, AutoTileMemoryFollowsHowMuchOfATileTheTrianglesCover) {
+  const Frame w1 = renderWorkload("W1", {RenderPath::Fast, 16, 2});
+  EXPECT_EQ(w1.tilesInTileMemory, w1.tilesTouched);
+  const Frame w4 = renderWorkload("W4", {RenderPath::Fast, 16, 2});
+  EXPECT_GT(w4.tilesTouched, 0u);
+  EXPECT_LT(w4.tilesInTileMemory, w4.tilesTouched / 4);
 }
 
 // Without TESSERA_LANES: 16 lanes where a Float<16> is one register (an AVX-512 build), else 8.

@@ -52,19 +52,83 @@ FragmentBackend::FragmentBackend(const Framebuffer& fb, const PipelineState& sta
     if (c) width_ = c->width(), height_ = c->height();
   }
   if (ds) width_ = ds->width(), height_ = ds->height();
+  // The fast path's draws start with their targets' pending clears taken by
+  // the renderer (or applied), so these pointers settle nothing.
+  for (int t = 0; t < int(fb.colors.size()); ++t) {
+    ColorTarget* c = fb.colors[size_t(t)];
+    if (c && c->format() == ColorFormat::RGBA8_UNorm) {
+      colorWindow_[t] = PixelWindow::of(reinterpret_cast<uint32_t*>(c->pixel(0, 0)), c->width());
+    }
+  }
+  if (ds) depthWindow_ = PixelWindow::of(fb.depthStencil->depthRow(0), ds->width());
   if (spans_) resolveSpanTargets();
 }
 
-// The fast path's draws start with their targets' pending clears taken by
-// the renderer (or applied), so these pointers settle nothing.
+bool FragmentBackend::tileMemoryAllowed(int x0, int y0, int x1, int y1) const {
+  if (!spans_ || (!tileColorSlots_ && !depthStencilActive_)) return false;
+  for (int t = 0; t < int(fb_.colors.size()); ++t) {
+    for (int u = t + 1; u < int(fb_.colors.size()); ++u) {
+      if (fb_.colors[size_t(t)] && fb_.colors[size_t(t)] == fb_.colors[size_t(u)]) return false;
+    }
+  }
+  // Quads start at even pixels: one is cut only by an odd edge of the targets.
+  const bool cutRight = x1 == width_ && (width_ & 1), cutBottom = y1 == height_ && (height_ & 1);
+  return x0 < x1 && y0 < y1 && !cutRight && !cutBottom;
+}
+
+void FragmentBackend::beginTileMemory(TileMemory& memory, int x0, int y0, int x1, int y1,
+                                      const TileStart& start) {
+  tileX0_ = x0, tileY0_ = y0, tileX1_ = x1, tileY1_ = y1;
+  const int w = x1 - x0, h = y1 - y0;
+  memory.reserve(std::popcount(tileColorSlots_) + 1);
+  int plane = 0;
+  for (uint32_t m = tileColorSlots_; m; m &= m - 1) {
+    const int t = std::countr_zero(m);
+    const PixelWindow local = memory.window(plane++, x0, y0);
+    if (start.clearedColors & (1u << t)) {
+      fillPixels(local, x0, y0, w, h, start.colorWords[t]);
+    } else {
+      copyPixels(colorWindow_[t], local, x0, y0, w, h);
+    }
+    colorWindow_[t] = local;
+  }
+  if (depthStencilActive_) {
+    const PixelWindow local = memory.window(plane, x0, y0);
+    if (start.depthCleared) {
+      fillPixels(local, x0, y0, w, h, start.depthWord);
+    } else {
+      copyPixels(depthWindow_, local, x0, y0, w, h);
+    }
+    depthWindow_ = local;
+    tileDepthWritten_ = start.depthCleared || state_.depth.writeEnable;
+  }
+}
+
+void FragmentBackend::endTileMemory() {
+  const int w = tileX1_ - tileX0_, h = tileY1_ - tileY0_;
+  for (uint32_t m = tileColorSlots_; m; m &= m - 1) {
+    const int t = std::countr_zero(m);
+    ColorTarget* c = fb_.colors[size_t(t)];
+    const PixelWindow target = PixelWindow::of(reinterpret_cast<uint32_t*>(c->pixel(0, 0)), c->width());
+    copyPixels(colorWindow_[t], target, tileX0_, tileY0_, w, h);
+    colorWindow_[t] = target;
+  }
+  if (depthStencilActive_) {
+    DepthStencilTarget& ds = *fb_.depthStencil;
+    const PixelWindow target = PixelWindow::of(ds.depthRow(0), ds.width());
+    if (tileDepthWritten_) copyPixels(depthWindow_, target, tileX0_, tileY0_, w, h);
+    depthWindow_ = target;
+  }
+}
+
 void FragmentBackend::resolveSpanTargets() {
   for (int t = 0; t < colorTargets_; ++t) {
     ColorTarget* target = fb_.colors[size_t(t)];
     const BlendTargetState& b = state_.blend.targets[size_t(t)];
     if (!target || b.writeMask == 0) continue;
     SpanTarget& s = spanTargets_[spanTargetCount_++];
-    s.pixels = reinterpret_cast<uint32_t*>(target->pixel(0, 0));
     s.output = t;
+    tileColorSlots_ |= 1u << t;
     s.writeBytes = rgba8::channelBytes(b.writeMask);
     if (!b.enable) continue;
     auto sourceByAlpha = [](BlendFactor f) { return f == BlendFactor::SrcAlpha || f == BlendFactor::One; };
@@ -80,9 +144,8 @@ void FragmentBackend::resolveSpanTargets() {
     if (s.src1) clearedColors_ = std::max(clearedColors_, 2);
   }
   if (depthStencilActive_) {
-    DepthStencilTarget& ds = *fb_.depthStencil;
-    spanDepth_ = ds.depthRow(0);
-    spanDepthFloat_ = ds.format() == DepthFormat::D32_Float || ds.format() == DepthFormat::D32_Float_S8_UInt;
+    const DepthFormat f = fb_.depthStencil->format();
+    spanDepthFloat_ = f == DepthFormat::D32_Float || f == DepthFormat::D32_Float_S8_UInt;
   }
 }
 
@@ -124,8 +187,8 @@ bool FragmentBackend::testDepthStencil(int x, int y, float z, bool frontFacing, 
 // `live` that pass.
 uint32_t FragmentBackend::testDepthQuad(int qx, int qy, FragmentLanes z, uint32_t live) {
   DepthStencilTarget& ds = *fb_.depthStencil;
-  uint32_t* const row0 = ds.depthRow(qy) + qx;
-  uint32_t* const row1 = ds.depthRow(qy + 1) + qx;
+  uint32_t* const row0 = depthWindow_.at(qx, qy);
+  uint32_t* const row1 = depthWindow_.at(qx, qy + 1);
   uint32_t* const p[4] = {row0, row0 + 1, row1, row1 + 1};
   uint32_t word[4];
   for (int i = 0; i < 4; ++i) word[i] = ds.encodeDepth(z[i]);
@@ -211,11 +274,11 @@ void FragmentBackend::shadeQuad(int qx, int qy, uint32_t coverage, FragmentInput
   writeColors(qx, qy, live, out, quadFast);
 }
 
-void FragmentBackend::writeColorsRgba8(ColorTarget& target, const BlendTargetState& b, int qx, int qy,
+void FragmentBackend::writeColorsRgba8(const PixelWindow& pixels, const BlendTargetState& b, int qx, int qy,
                                        uint32_t mask, const Vec4<FragmentLanes>& src,
                                        const Vec4<FragmentLanes>& src1) {
-  uint8_t* const row0 = reinterpret_cast<uint8_t*>(target.pixel(qx, qy));
-  uint8_t* const row1 = reinterpret_cast<uint8_t*>(target.pixel(qx, qy + 1));
+  uint8_t* const row0 = reinterpret_cast<uint8_t*>(pixels.at(qx, qy));
+  uint8_t* const row1 = reinterpret_cast<uint8_t*>(pixels.at(qx, qy + 1));
   const rgba8::Words4 old = rgba8::loadQuad(row0, row1);
   Vec4<FragmentLanes> color = src;
   if (b.enable) {
@@ -242,7 +305,7 @@ void FragmentBackend::writeColors(int qx, int qy, uint32_t mask, const FragmentO
     const BlendTargetState& b = state_.blend.targets[size_t(t)];
     if (b.writeMask == 0) continue;
     if (quadFast && target->format() == ColorFormat::RGBA8_UNorm) {
-      writeColorsRgba8(*target, b, qx, qy, mask, out.colors[size_t(t)], out.colors[1]);
+      writeColorsRgba8(colorWindow_[t], b, qx, qy, mask, out.colors[size_t(t)], out.colors[1]);
       continue;
     }
     const bool normalized = isNormalized(target->format());
@@ -337,8 +400,8 @@ void FragmentBackend::shadeSpan(int qx, int qy, uint32_t coverage, FragmentInput
 // of `lanes` that pass.
 template <int N> uint32_t FragmentBackend::testSpanDepth(int qx, int qy, Float<N> depth, uint32_t lanes) {
   using L = span::Lanes<N>;
-  uint32_t* const row0 = spanDepth_ + size_t(qy) * size_t(width_) + size_t(qx);
-  uint32_t* const row1 = row0 + width_;
+  uint32_t* const row0 = depthWindow_.at(qx, qy);
+  uint32_t* const row1 = row0 + depthWindow_.pitch;
   const typename L::Words word =
       spanDepthFloat_ ? span::floatDepthWords<N>(depth) : span::depthWords<N>(*fb_.depthStencil, depth);
   constexpr uint32_t kAllLanes = (1u << N) - 1u;
@@ -371,8 +434,9 @@ void FragmentBackend::writeSpanColors(int qx, int qy, uint32_t live, const Fragm
   const typename L::Words lanes = L::laneWords(live);
   for (int t = 0; t < spanTargetCount_; ++t) {
     const SpanTarget& target = spanTargets_[t];
-    uint32_t* const row0 = target.pixels + size_t(qy) * size_t(width_) + size_t(qx);
-    uint32_t* const row1 = row0 + width_;
+    const PixelWindow& pixels = colorWindow_[target.output];
+    uint32_t* const row0 = pixels.at(qx, qy);
+    uint32_t* const row1 = row0 + pixels.pitch;
     const typename L::Words old = L::gather(row0, row1);
     Vec4<F> color = out.colors[size_t(target.output)];
     if (target.blend != SpanTarget::Blend::Off) {

@@ -19,7 +19,9 @@
 #include <tessera/pipeline/stats.hpp>
 
 #include "output/hierarchical_z.hpp"
+#include "output/pixel_window.hpp"
 #include "output/span_lanes.hpp"
+#include "output/tile_memory.hpp"
 
 namespace tessera::output {
 
@@ -79,11 +81,40 @@ class alignas(64) FragmentBackend {
   // block being shaded all pass.
   void acceptDepth(bool accepted) { depthAccepted_ = accepted; }
 
+  // Tile memory: a tile rendered in a worker's TileMemory, its pixels loaded
+  // (or filled with their pending clear) first and written to the targets
+  // once, at its end. Every pixel is the same as when rendered in place.
+  //
+  // Allowed for the tile [x0, x1) x [y0, y1) (clipped to the targets) where
+  // every access goes through the windows: the span configurations (RGBA8
+  // colour targets, no stencil test, one sample), no target bound to two
+  // slots (copies would not see each other's writes), and no quad of the
+  // tile cut by the targets' right or bottom edge (those take the generic
+  // per-pixel accessors, which address the targets).
+  bool tileMemoryAllowed(int x0, int y0, int x1, int y1) const;
+  // The colour slots held in tile memory (bit t: the framebuffer's colour t),
+  // and whether the depth buffer is.
+  uint32_t tileColorSlots() const { return tileColorSlots_; }
+  bool tileDepth() const { return depthStencilActive_; }
+  // What a tile starts with: per slot of tileColorSlots() and for depth,
+  // the pending clear's word (set bits: cleared) or else the target's pixels.
+  struct TileStart {
+    uint32_t clearedColors = 0;
+    uint32_t colorWords[kMaxColorTargets] = {};
+    bool depthCleared = false;
+    uint32_t depthWord = 0;
+  };
+  void beginTileMemory(TileMemory& memory, int x0, int y0, int x1, int y1, const TileStart& start);
+  // Writes the tile to the targets; the windows address the targets again.
+  void endTileMemory();
+  // The depth words as the back end reads and writes them now.
+  const PixelWindow& depthWindow() const { return depthWindow_; }
+
  private:
   bool testDepthStencil(int x, int y, float z, bool frontFacing, int sample = 0);
   void setFragCoord(int qx, int qy, FragmentInput<FragmentLanes>& in) const;
   uint32_t testDepthQuad(int qx, int qy, FragmentLanes z, uint32_t live);
-  void writeColorsRgba8(ColorTarget& target, const BlendTargetState& b, int qx, int qy, uint32_t mask,
+  void writeColorsRgba8(const PixelWindow& pixels, const BlendTargetState& b, int qx, int qy, uint32_t mask,
                         const Vec4<FragmentLanes>& src, const Vec4<FragmentLanes>& src1);
   void writeColors(int qx, int qy, uint32_t mask, const FragmentOutput<FragmentLanes>& out, bool quadFast);
 
@@ -98,8 +129,7 @@ class alignas(64) FragmentBackend {
       Over,
       General,  // blend() with the factors chosen per span
     };
-    uint32_t* pixels = nullptr;  // the target's RGBA8 words, width_ per row
-    int output = 0;              // the shader output it stores
+    int output = 0;  // the shader output it stores, and the slot of its target
     Blend blend = Blend::Off;
     bool overColorByAlpha = false, overAlphaByAlpha = false;  // Over: the source factors
     bool src1 = false, constant = false;                      // General: the factors read them
@@ -128,8 +158,14 @@ class alignas(64) FragmentBackend {
   int clearedColors_ = 0;  // the colours a span resets: the bound targets', and [1] if a blend reads it
   SpanTarget spanTargets_[kMaxColorTargets];
   int spanTargetCount_ = 0;
-  uint32_t* spanDepth_ = nullptr;  // the depth words, width_ per row (spans with a depth test)
-  bool spanDepthFloat_ = false;    // D32 words: the float's bits after encodeDepth's clamp
+  // The RGBA8 colour targets' and the depth buffer's words: the targets', or
+  // tile memory's while a tile is rendered there.
+  PixelWindow colorWindow_[kMaxColorTargets];
+  PixelWindow depthWindow_;
+  uint32_t tileColorSlots_ = 0;
+  int tileX0_ = 0, tileY0_ = 0, tileX1_ = 0, tileY1_ = 0;  // the tile in tile memory (x1 > x0)
+  bool tileDepthWritten_ = false;                          // it must be written back
+  bool spanDepthFloat_ = false;  // D32 words: the float's bits after encodeDepth's clamp
   BlockDepthWrites* tracked_ = nullptr;
   span::SpanDepthWrites spanWrites_;  // the spans' part of *tracked_
   bool depthAccepted_ = false;

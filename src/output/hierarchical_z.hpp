@@ -24,6 +24,8 @@
 #include <tessera/pipeline/state.hpp>
 #include <tessera/simd/lanes.hpp>
 
+#include "output/pixel_window.hpp"
+
 namespace tessera::output {
 
 inline constexpr int kBlockSize = 8;  // pixels per block side
@@ -115,7 +117,18 @@ class TileDepthBounds {
   // for a dense mesh), so the per-block state is marked stale by bits, not
   // rewritten.
   void reset(DepthStencilTarget* ds, int x0, int y0) {
-    ds_ = ds;
+    if (ds) {
+      reset(PixelWindow::of(ds->depthRow(0), ds->width()), ds->width(), ds->height(), x0, y0);
+    } else {
+      reset(PixelWindow{}, 0, 0, x0, y0);
+    }
+  }
+  // As above, the depth words read through `depth` (the target's, or tile
+  // memory's), of a width x height target.
+  void reset(const PixelWindow& depth, int width, int height, int x0, int y0) {
+    depth_ = depth;
+    width_ = width;
+    height_ = height;
     x0_ = x0;
     y0_ = y0;
     known_ = 0;
@@ -126,6 +139,11 @@ class TileDepthBounds {
 
   // As reset, for a tile that holds `word` everywhere (just cleared): the
   // bounds are known without reading the buffer.
+  void resetUniform(const PixelWindow& depth, int width, int height, int x0, int y0, uint32_t word) {
+    reset(depth, width, height, x0, y0);
+    uniform_ = true;
+    uniformWord_ = word;
+  }
   void resetUniform(DepthStencilTarget* ds, int x0, int y0, uint32_t word) {
     reset(ds, x0, y0);
     uniform_ = true;
@@ -191,8 +209,8 @@ class TileDepthBounds {
   // The pixels of block (bx, by) that lie in the target (all 64 but at a
   // right or bottom edge that cuts the block).
   uint64_t pixelsInTarget(int bx, int by) const {
-    const int w = std::clamp(ds_->width() - (x0_ + bx * kBlockSize), 0, kBlockSize);
-    const int h = std::clamp(ds_->height() - (y0_ + by * kBlockSize), 0, kBlockSize);
+    const int w = std::clamp(width_ - (x0_ + bx * kBlockSize), 0, kBlockSize);
+    const int h = std::clamp(height_ - (y0_ + by * kBlockSize), 0, kBlockSize);
     if (w == kBlockSize && h == kBlockSize) return BlockDepthWrites::kAllPixels;
     const uint64_t row = (uint64_t(1) << w) - 1;
     uint64_t m = 0;
@@ -203,31 +221,32 @@ class TileDepthBounds {
   DepthBounds scan(int bx, int by) const {
     DepthBounds b{~0u, 0};
     const int px0 = x0_ + bx * kBlockSize, py0 = y0_ + by * kBlockSize;
-    const int px1 = std::min(px0 + kBlockSize, ds_->width()), py1 = std::min(py0 + kBlockSize, ds_->height());
+    const int px1 = std::min(px0 + kBlockSize, width_), py1 = std::min(py0 + kBlockSize, height_);
     if (px1 - px0 == kBlockSize) {
       // A whole block row is one vector: min and max lane-wise, then across.
       BlockRowWords lo{}, hi{};
       lo += ~0u;
       for (int y = py0; y < py1; ++y) {
         BlockRowWords w;
-        std::memcpy(&w, ds_->depthRow(y) + px0, sizeof(w));
+        std::memcpy(&w, depth_.at(px0, y), sizeof(w));
         lo = lo < w ? lo : w;
         hi = hi > w ? hi : w;
       }
       return laneRange(lo, hi);
     }
     for (int y = py0; y < py1; ++y) {
-      const uint32_t* row = ds_->depthRow(y);
       for (int x = px0; x < px1; ++x) {
-        b.lo = std::min(b.lo, row[x]);
-        b.hi = std::max(b.hi, row[x]);
+        const uint32_t word = *depth_.at(x, y);
+        b.lo = std::min(b.lo, word);
+        b.hi = std::max(b.hi, word);
       }
     }
     return b;
   }
 
   static_assert(kTileBlocks * kTileBlocks == 64, "one bit per block of a tile");
-  DepthStencilTarget* ds_ = nullptr;
+  PixelWindow depth_;
+  int width_ = 0, height_ = 0;  // the target's
   int x0_ = 0, y0_ = 0;
   uint64_t known_ = 0;         // bit i: bounds_[i] is valid
   uint64_t writtenSince_ = 0;  // bit i: written_[i] holds this batch's writes

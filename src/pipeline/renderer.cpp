@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -110,6 +111,7 @@ struct DrawScratch {
   std::vector<BinnedTriangle> batch;               // kTriangleBatch triangles for the tiles
   std::vector<std::vector<uint32_t>> bins;         // per tile: indices into batch, in submission order
   std::vector<raster::BlockRasterScratch> raster;  // per worker
+  std::vector<output::TileMemory> tileMemory;      // per worker
   std::vector<PendingTriangle> pending;
   std::vector<uint32_t> busyTiles;  // the tiles of a batch with triangles in their bins
   std::vector<SetupPart> parts;     // kSetupParts
@@ -134,9 +136,13 @@ constexpr uint32_t kIndexChunk = 65536;  // indices per parallel marking task
 // pending tiles). Tiles are numbered row by row in kTileSize squares.
 struct TileClears {
   std::function<void(size_t tile)> colors;
+  // Takes the clear of the tile of colour target `target` if it is pending
+  // (without writing it); then true, with the RGBA8 word it leaves.
+  std::function<bool(size_t tile, const ColorTarget* target, uint32_t& word)> takeColor;
   // Writes the depth/stencil clear of the tile if it is pending; then true,
-  // with the depth word the tile now holds everywhere.
-  std::function<bool(size_t tile, uint32_t& word)> depthStencil;
+  // with the depth word the tile now holds everywhere. With `take`, the
+  // depth words are left for the caller to write.
+  std::function<bool(size_t tile, uint32_t& word, bool take)> depthStencil;
 };
 
 class DrawContext {
@@ -144,7 +150,7 @@ class DrawContext {
   DrawContext(const Framebuffer& fb, const PipelineState& state, const VertexInputs& inputs,
               const ShaderSet& shaders, const DrawArgs& args, const pipeline::DrawExtent& extent,
               PipelineStats& stats, pipeline::ThreadPool* pool, bool fast, int laneWidth,
-              DrawScratch& scratch, const TileClears* clears)
+              DrawScratch& scratch, const TileClears* clears, TileMemoryMode tileMemory)
       : fb_(fb),
         state_(state),
         inputs_(inputs),
@@ -160,6 +166,7 @@ class DrawContext {
         backend_(fb, state, shaders, transform_.minDepth, transform_.maxDepth, stats, fast),
         varyingGroups_(layout_.varyingCount, shaders.table->interpolation.data()),
         laneWidth_(laneWidth),
+        tileMemory_(tileMemory),
         scratch_(scratch) {
     clears_ = clears;
     const Convention conv = state.raster.convention;
@@ -662,38 +669,58 @@ class DrawContext {
     }
     std::vector<PerThread<output::TileDepthBounds>> hiz(static_cast<size_t>(workers));
     if (scratch_.raster.size() < size_t(workers)) scratch_.raster.resize(size_t(workers));
+    if (scratch_.tileMemory.size() < size_t(workers)) scratch_.tileMemory.resize(size_t(workers));
     auto renderTile = [&](uint32_t tile, int worker) {
       if (bins_[tile].empty()) return;
       const int tx = int(tile) % tilesX, ty = int(tile) / tilesX;
       const setup::PixelRect clip{tx * kTileSize, ty * kTileSize, (tx + 1) * kTileSize, (ty + 1) * kTileSize};
       PipelineStats& stats = workerStats[size_t(worker)].value;
       ++stats.tilesTouched;
+      output::FragmentBackend& backend = backends[size_t(worker)];
       output::TileDepthBounds& bounds = hiz[size_t(worker)].value;
-      uint32_t clearedWord = 0;
-      bool depthCleared = false;
+      const setup::PixelRect inTarget{clip.x0, clip.y0, std::min(clip.x1, extent_.width),
+                                      std::min(clip.y1, extent_.height)};
+      const bool local = useTileMemory(bins_[tile], inTarget, backend);
+      output::FragmentBackend::TileStart start;
       if (clears_) {
-        clears_->colors(tile);
-        depthCleared = clears_->depthStencil(tile, clearedWord);
+        if (local) {
+          for (uint32_t m = backend.tileColorSlots(); m; m &= m - 1) {
+            const int t = std::countr_zero(m);
+            if (clears_->takeColor(tile, fb_.colors[size_t(t)], start.colorWords[t]))
+              start.clearedColors |= 1u << t;
+          }
+        }
+        clears_->colors(tile);  // the targets not in tile memory
+        start.depthCleared = clears_->depthStencil(tile, start.depthWord, local && backend.tileDepth());
       }
-      if (depthCleared) {
-        bounds.resetUniform(fb_.depthStencil, clip.x0, clip.y0, clearedWord);
-      } else {
-        bounds.reset(fb_.depthStencil, clip.x0, clip.y0);
+      if (local) {
+        backend.beginTileMemory(scratch_.tileMemory[size_t(worker)], inTarget.x0, inTarget.y0, inTarget.x1,
+                                inTarget.y1, start);
+        ++stats.tilesInTileMemory;
+      }
+      if (fb_.depthStencil) {
+        const DepthStencilTarget& ds = *fb_.depthStencil;
+        if (start.depthCleared) {
+          bounds.resetUniform(backend.depthWindow(), ds.width(), ds.height(), clip.x0, clip.y0,
+                              start.depthWord);
+        } else {
+          bounds.reset(backend.depthWindow(), ds.width(), ds.height(), clip.x0, clip.y0);
+        }
       }
       raster::InterpolationInfo info = interp_;
       for (const uint32_t i : bins_[tile]) {
         const BinnedTriangle& b = *batch_[i];
         info.flat = b.flat.data();
         info.primitiveId = b.primitiveId;
-        if (backends[size_t(worker)].samples() > 1) {
+        if (backend.samples() > 1) {
           // Multisampling runs the reference rasterizer's per-sample coverage, tile by tile.
-          raster::rasterizeTriangle(b.setup, info, clip, backends[size_t(worker)]);
+          raster::rasterizeTriangle(b.setup, info, clip, backend);
         } else {
-          raster::rasterizeTriangleBlocks(b.setup, info, clip, backends[size_t(worker)],
-                                          fb_.depthStencil ? &bounds : nullptr, laneWidth_,
-                                          scratch_.raster[size_t(worker)], stats);
+          raster::rasterizeTriangleBlocks(b.setup, info, clip, backend, fb_.depthStencil ? &bounds : nullptr,
+                                          laneWidth_, scratch_.raster[size_t(worker)], stats);
         }
       }
+      if (local) backend.endTileMemory();
     };
     if (pool_) {
       // Only the tiles with triangles become items: a batch of small
@@ -710,6 +737,28 @@ class DrawContext {
     for (const PerThread<PipelineStats>& s : workerStats) stats_ += s.value;
     batchSize_ = 0;
     batch_.clear();
+  }
+
+  // Whether the tile `r` (in the target) renders in tile memory: where the
+  // back end allows it, and in the Auto mode where its triangles' bounding
+  // boxes cover it at least twice. Loading and writing out the tile is two
+  // passes over its words, which in-place rendering saves where a few small
+  // triangles touch only some of them.
+  bool useTileMemory(const std::vector<uint32_t>& bin, const setup::PixelRect& r,
+                     const output::FragmentBackend& backend) const {
+    if (tileMemory_ == TileMemoryMode::Never || !backend.tileMemoryAllowed(r.x0, r.y0, r.x1, r.y1))
+      return false;
+    if (tileMemory_ == TileMemoryMode::Always) return true;
+    const int64_t enough = 2 * int64_t(r.x1 - r.x0) * int64_t(r.y1 - r.y0);
+    int64_t covered = 0;
+    for (const uint32_t i : bin) {
+      const setup::PixelRect& b = batch_[i]->setup.bounds;
+      const int64_t w = std::min(b.x1, r.x1) - std::max(b.x0, r.x0),
+                    h = std::min(b.y1, r.y1) - std::max(b.y0, r.y0);
+      if (w > 0 && h > 0) covered += w * h;
+      if (covered >= enough) return true;
+    }
+    return false;
   }
 
   void drawLine(const float* const v[2]) {
@@ -765,6 +814,7 @@ class DrawContext {
   setup::VaryingGroups varyingGroups_;
   raster::InterpolationInfo interp_;
   int laneWidth_ = 4;
+  TileMemoryMode tileMemory_ = TileMemoryMode::Auto;
   ProvokingVertex provoking_ = ProvokingVertex::Last;
 
   DrawScratch& scratch_;
@@ -880,7 +930,7 @@ void Renderer::draw(const Framebuffer& target, const PipelineState& state, const
     for (ColorTarget* c : colors) c->settle();
     if (ds) ds->settle();
     DrawContext(target, state, inputs, shaders, args, extent, stats_, pool_.get(), fast, laneWidth_,
-                *scratch_, nullptr)
+                *scratch_, nullptr, tileMemory_)
         .run();
     return;
   }
@@ -910,16 +960,28 @@ void Renderer::draw(const Framebuffer& target, const PipelineState& state, const
       }
     }
   };
-  clears.depthStencil = [&](size_t tile, uint32_t& word) {
+  clears.takeColor = [&](size_t tile, const ColorTarget* target, uint32_t& word) {
+    for (size_t i = 0; i < colors.size(); ++i) {
+      std::vector<uint8_t>& pending = colorTiles[i].pending;
+      if (colors[i] != target || tile >= pending.size() || !pending[tile]) continue;
+      std::memcpy(&word, colors[i]->clearPixel_.data(), sizeof(word));
+      pending[tile] = 0;
+      return true;
+    }
+    return false;
+  };
+  clears.depthStencil = [&](size_t tile, uint32_t& word, bool take) {
     std::vector<uint8_t>& pending = depthTiles.pending;
     if (!ds || tile >= pending.size() || !pending[tile]) return false;
-    ds->fillTile(tile);
+    // Taken, the depth words are written with the tile; a stencil plane is
+    // not in tile memory and takes its clear now.
+    if (!take || hasStencil(ds->format())) ds->fillTile(tile);
     pending[tile] = 0;
     word = ds->clearWord();
     return true;
   };
   DrawContext(target, state, inputs, shaders, args, extent, stats_, pool_.get(), fast, laneWidth_, *scratch_,
-              &clears)
+              &clears, tileMemory_)
       .run();
 }
 

@@ -19,6 +19,7 @@ constexpr Field kFields[] = {
     {"primitives_culled_area", &PipelineStats::primitivesCulledArea},
     {"primitives_rasterized", &PipelineStats::primitivesRasterized},
     {"tiles_touched", &PipelineStats::tilesTouched},
+    {"tiles_in_tile_memory", &PipelineStats::tilesInTileMemory},
     {"blocks_rasterized", &PipelineStats::blocksRasterized},
     {"blocks_rejected_hiz", &PipelineStats::blocksRejectedHiZ},
     {"quads_shaded", &PipelineStats::quadsShaded},

@@ -49,6 +49,14 @@ enum class RenderPath : uint8_t {
               // on the calling thread
 };
 
+// Where the fast path renders a tile. Every mode gives the same pixels; the
+// choice is for tests and measurement.
+enum class TileMemoryMode : uint8_t {
+  Auto,    // in tile memory where the tile's triangles cover it about twice over, else in place
+  Always,  // in tile memory wherever the draw allows it
+  Never,   // in place: the spans read and write the targets themselves
+};
+
 class Renderer {
  public:
   // `threads` <= 0: the environment variable TESSERA_THREADS when set, else
@@ -76,6 +84,13 @@ class Renderer {
   int laneWidth() const { return laneWidth_; }
   void setLaneWidth(int lanes);
 
+  // Tile memory (P6): the fast path renders a tile in a worker's compact copy
+  // of its colour and depth words, which stays in the L1 cache, and writes
+  // the tile to the targets once. Draws with a stencil test, multisampling or
+  // colour formats other than RGBA8 render in place.
+  TileMemoryMode tileMemory() const { return tileMemory_; }
+  void setTileMemory(TileMemoryMode mode) { tileMemory_ = mode; }
+
   // Draws `args` with `state` and `shaders` into `target`. Validates every
   // input first (buffer ranges, attribute layouts, target sizes, enum values,
   // viewport) and throws tessera::Error naming the problem before touching a
@@ -90,6 +105,7 @@ class Renderer {
   PipelineStats stats_;
   RenderPath path_ = RenderPath::Fast;
   int laneWidth_ = 8;
+  TileMemoryMode tileMemory_ = TileMemoryMode::Auto;
   std::unique_ptr<pipeline::ThreadPool> pool_;
   std::unique_ptr<DrawScratch> scratch_;
 };

@@ -17,6 +17,7 @@ struct PipelineStats {
   uint64_t primitivesCulledArea = 0;  // zero area after snapping, or no pixel centre covered
   uint64_t primitivesRasterized = 0;  // triangles, lines and points set up for rasterization
   uint64_t tilesTouched = 0;          // fast path: (tile, batch) pairs with at least one triangle
+  uint64_t tilesInTileMemory = 0;     // of those, rendered in tile memory (Renderer::setTileMemory)
   uint64_t blocksRasterized = 0;      // fast path: 8x8 blocks with covered pixels
   uint64_t blocksRejectedHiZ = 0;     // of those, rejected whole by hierarchical Z
   uint64_t quadsShaded = 0;           // 2x2 quads the fragment shader ran on

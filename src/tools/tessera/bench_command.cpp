@@ -30,9 +30,10 @@ struct BenchOptions {
   bool json = false;
   bool stats = false;
   std::string size;
-  std::string sphere;  // W4's "STACKSxSLICES"; empty: WORKLOADS.md's 512x1024
-  std::string path;    // "fast" / "reference"; empty: the renderer's default (TESSERA_PATH)
-  int lanes = 0;       // 4, 8, 16; 0: the renderer's default (TESSERA_LANES)
+  std::string sphere;               // W4's "STACKSxSLICES"; empty: WORKLOADS.md's 512x1024
+  std::string path;                 // "fast" / "reference"; empty: the renderer's default (TESSERA_PATH)
+  int lanes = 0;                    // 4, 8, 16; 0: the renderer's default (TESSERA_LANES)
+  std::string tileMemory = "auto";  // "auto" / "always" / "never" (Renderer::setTileMemory)
 };
 
 // Frame times in milliseconds; the median of an even count is the mean of the middle two, as glpeer's.
@@ -124,6 +125,9 @@ int runBench(BenchOptions options) {
     if (!options.path.empty())
       workload->renderer().setPath(options.path == "reference" ? RenderPath::Reference : RenderPath::Fast);
     if (options.lanes) workload->renderer().setLaneWidth(options.lanes);
+    workload->renderer().setTileMemory(options.tileMemory == "always"  ? TileMemoryMode::Always
+                                       : options.tileMemory == "never" ? TileMemoryMode::Never
+                                                                       : TileMemoryMode::Auto);
     for (int i = 0; i < options.warmup; ++i) workload->renderFrame();
     FrameTimes times;
     for (int i = 0; i < options.frames; ++i) {
@@ -190,6 +194,10 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
                   "Fast-path lane width: 4, 8 or 16 (default TESSERA_LANES, else 16 in an AVX-512 build and "
                   "8 otherwise)")
       ->check(CLI::IsMember({4, 8, 16}));
+  cmd->add_option("--tile-memory", options->tileMemory,
+                  "Where the fast path renders a tile: auto (default), always in tile memory, or never (in "
+                  "place); the image is the same")
+      ->check(CLI::IsMember({"auto", "always", "never"}));
   cmd->callback([options, &exitCode] { exitCode = runBench(*options); });
 }
 
