@@ -374,13 +374,17 @@ TEST(FastPath, TileMemoryHoldsTheTilesItMayAndMatches) {
                             Config{RenderPath::Fast, 4, 2, TileMemoryMode::Always}}) {
       const Frame f = renderRandom(o, c);
       expectSame(reference, f, c.name());
-      if (all) EXPECT_EQ(f.tilesInTileMemory, f.tilesTouched) << c.name();
+      if (all) {
+        EXPECT_EQ(f.tilesInTileMemory, f.tilesTouched) << c.name();
+      }
       if (some) {
         EXPECT_GT(f.tilesInTileMemory, 0u) << c.name();
       } else {
         EXPECT_EQ(f.tilesInTileMemory, 0u) << c.name();
       }
-      if (some && !all) EXPECT_LT(f.tilesInTileMemory, f.tilesTouched) << c.name();
+      if (some && !all) {
+        EXPECT_LT(f.tilesInTileMemory, f.tilesTouched) << c.name();
+      }
     }
     const Frame never = renderRandom(o, {RenderPath::Fast, 16, 2, TileMemoryMode::Never});
     expectSame(reference, never, "never");
