@@ -61,11 +61,30 @@ TEST(Lanes, BroadcastKeepsTheScalarsBits) {
   expectBroadcastKeepsBits<16>();
 }
 
-TEST(Lanes, MinMaxWithNaNReturnTheSecondOperand) {
+// min(a, b) = a < b ? a : b and max(a, b) = a > b ? a : b at every width
+// (MINPS / MAXPS where the build has them): the second operand where either
+// is NaN or both are zeros of either sign.
+template <int N> void expectMinMaxTakeTheSecondOperand() {
+  const float pairs[][2] = {{0.0f, -0.0f}, {-0.0f, 0.0f}, {kNaN, 1.0f}, {1.0f, kNaN}, {kNaN, -kNaN},
+                            {-kNaN, kNaN}, {kInf, kNaN},  {2.0f, 3.0f}, {3.0f, 2.0f}};
+  for (const auto& p : pairs) {
+    const Float<N> a(p[0]), b(p[1]);
+    const float lo = p[0] < p[1] ? p[0] : p[1], hi = p[0] > p[1] ? p[0] : p[1];
+    for (int i = 0; i < N; ++i) {
+      EXPECT_EQ(std::bit_cast<uint32_t>(min(a, b)[i]), std::bit_cast<uint32_t>(lo)) << N << ": " << p[0];
+      EXPECT_EQ(std::bit_cast<uint32_t>(max(a, b)[i]), std::bit_cast<uint32_t>(hi)) << N << ": " << p[0];
+    }
+  }
+}
+TEST(Lanes, MinMaxWithNaNOrZerosReturnTheSecondOperand) {
   const Float<4> nan(kNaN), one(1.0f);
   EXPECT_EQ(min(nan, one)[0], 1.0f);
   EXPECT_TRUE(std::isnan(min(one, nan)[0]));
   EXPECT_EQ(max(nan, one)[0], 1.0f);
+  expectMinMaxTakeTheSecondOperand<1>();
+  expectMinMaxTakeTheSecondOperand<4>();
+  expectMinMaxTakeTheSecondOperand<8>();
+  expectMinMaxTakeTheSecondOperand<16>();
 }
 
 TEST(Lanes, MaskBitsRoundTripAndSelectPicksPerLane) {

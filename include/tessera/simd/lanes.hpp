@@ -204,8 +204,37 @@ inline int32_t select(bool m, int32_t a, int32_t b) { return m ? a : b; }
 
 // min/max are defined as comparisons: min(a, b) = a < b ? a : b. With a NaN
 // operand the result is b, at every width.
-template <int N> Float<N> min(Float<N> a, Float<N> b) { return select(a < b, a, b); }
-template <int N> Float<N> max(Float<N> a, Float<N> b) { return select(a > b, a, b); }
+// x86's MINPS / MAXPS compute exactly these (the second operand where either
+// is NaN or both are zeros): one instruction where the compare and blend of
+// select() are two.
+template <int N> Float<N> min(Float<N> a, Float<N> b) {
+  using V = typename Float<N>::Vec;
+#if defined(__AVX512F__)
+  if constexpr (N == 16)
+    return Float<N>::fromVector(V(_mm512_mask_min_ps(__m512(a.v), 0xFFFF, __m512(a.v), __m512(b.v))));
+#endif
+#if defined(__AVX__)
+  if constexpr (N == 8) return Float<N>::fromVector(V(_mm256_min_ps(__m256(a.v), __m256(b.v))));
+#endif
+#if defined(__SSE__)
+  if constexpr (N == 4) return Float<N>::fromVector(V(_mm_min_ps(__m128(a.v), __m128(b.v))));
+#endif
+  return select(a < b, a, b);
+}
+template <int N> Float<N> max(Float<N> a, Float<N> b) {
+  using V = typename Float<N>::Vec;
+#if defined(__AVX512F__)
+  if constexpr (N == 16)
+    return Float<N>::fromVector(V(_mm512_mask_max_ps(__m512(a.v), 0xFFFF, __m512(a.v), __m512(b.v))));
+#endif
+#if defined(__AVX__)
+  if constexpr (N == 8) return Float<N>::fromVector(V(_mm256_max_ps(__m256(a.v), __m256(b.v))));
+#endif
+#if defined(__SSE__)
+  if constexpr (N == 4) return Float<N>::fromVector(V(_mm_max_ps(__m128(a.v), __m128(b.v))));
+#endif
+  return select(a > b, a, b);
+}
 inline float min(float a, float b) { return a < b ? a : b; }
 inline float max(float a, float b) { return a > b ? a : b; }
 template <int N> Int<N> min(Int<N> a, Int<N> b) { return select(a < b, a, b); }
