@@ -108,8 +108,8 @@ template <int N> struct Lanes {
 template <int N> typename Lanes<N>::Words floatDepthWords(Float<N> z) {
   typename Lanes<N>::Words w;
   const Float<N> zero(0.0f), one(1.0f);
-  Float<N> c = simd::select(z > zero, z, zero);
-  c = simd::select(c > one, one, c);
+  // max(z, 0) is z > 0 ? z : 0, and min(1, c) is 1 < c ? 1 : c.
+  const Float<N> c = simd::min(one, simd::max(z, zero));
   std::memcpy(&w, &c.v, sizeof(w));
   return w;
 }

@@ -2,7 +2,8 @@
 // span::channel) against the reference path's, ColorTarget::write and read:
 // the same bytes and floats for every input class (NaN, infinities, signed
 // zeros, subnormals, the rounding ties k + 0.5 over 255 and their
-// neighbours, and a sweep over all float bit patterns).
+// neighbours, and a sweep over all float bit patterns), and the D32F depth
+// words against DepthStencilTarget::encodeDepth.
 #include "output/span_lanes.hpp"
 
 #include <bit>
@@ -101,6 +102,27 @@ TEST(SpanLanes, PackPutsEachChannelInItsByteAndChannelReadsItBackAsColorTargetRe
       }
     }
   }
+}
+
+// The spans' D32F depth words are DepthStencilTarget::encodeDepth's: the
+// clamp to [0, 1] (NaN and -0 to +0), then the float's bits.
+template <int N> void expectDepthWordsOfTheTarget(const std::vector<float>& inputs) {
+  const DepthStencilTarget ds(1, 1, DepthFormat::D32_Float);
+  for (size_t i = 0; i < inputs.size(); i += N) {
+    Float<N> z;
+    for (int k = 0; k < N; ++k) z.set(k, inputs[std::min(i + size_t(k), inputs.size() - 1)]);
+    const typename span::Lanes<N>::Words words = span::floatDepthWords<N>(z);
+    for (int k = 0; k < N; ++k) {
+      ASSERT_EQ(words[k], ds.encodeDepth(z[k])) << "N = " << N << ", z = " << z[k] << " (bits 0x" << std::hex
+                                                << std::bit_cast<uint32_t>(z[k]) << ")";
+    }
+  }
+}
+
+TEST(SpanLanes, FloatDepthWordsAreTheTargetsEncoding) {
+  const std::vector<float> inputs = conversionInputs();
+  expectDepthWordsOfTheTarget<8>(inputs);
+  expectDepthWordsOfTheTarget<16>(inputs);
 }
 
 }  // namespace
