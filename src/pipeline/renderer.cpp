@@ -107,7 +107,6 @@ class SetupPart {
 struct DrawScratch {
   std::vector<float> shaded;                       // post-transform vertices, ClipVertex layout, by slot
   std::vector<uint32_t> codes;                     // per slot: outside code, clip code (geometry/clipper.hpp)
-  std::vector<setup::SnappedVertex> snapped;       // per slot with clip code 0 and w > 0: its window position
   std::vector<uint8_t> state;                      // per slot: kUnused, kNeeded, kShaded
   std::vector<BinnedTriangle> batch;               // kTriangleBatch triangles for the tiles
   std::vector<std::vector<uint32_t>> bins;         // per tile: indices into batch, in submission order
@@ -270,7 +269,6 @@ class DrawContext {
     const size_t slots = direct_ ? size_t(range) : 0;
     if (scratch_.shaded.size() < slots * stride) scratch_.shaded.resize(slots * stride);
     if (scratch_.codes.size() < slots * 2) scratch_.codes.resize(slots * 2);
-    if (scratch_.snapped.size() < slots) scratch_.snapped.resize(slots);
     scratch_.state.assign(slots, kUnused);
   }
 
@@ -388,7 +386,8 @@ class DrawContext {
       for (int k = 0; k < layout_.clipDistanceCount; ++k)
         out[layout_.clipDistanceOffset() + k] = o.clipDistances[size_t(k)][i];
       out[layout_.pointSizeOffset()] = o.pointSize[i];
-      storeCodes(slots[i], out);
+      scratch_.codes[size_t(slots[i]) * 2] = planes_.outsideCode(out);
+      scratch_.codes[size_t(slots[i]) * 2 + 1] = planes_.clipCode(out);
     }
   }
 
@@ -403,7 +402,6 @@ class DrawContext {
         scratch_.state.push_back(kUnused);
         scratch_.shaded.resize(std::max(scratch_.shaded.size(), (slot + 1) * size_t(layout_.floatCount)));
         scratch_.codes.resize(std::max(scratch_.codes.size(), (slot + 1) * 2));
-        scratch_.snapped.resize(std::max(scratch_.snapped.size(), slot + 1));
       }
     }
     if (scratch_.state[slot] != kShaded) {
@@ -431,17 +429,8 @@ class DrawContext {
       out[layout_.clipDistanceOffset() + k] = o.clipDistances[size_t(k)][0];
     }
     out[layout_.pointSizeOffset()] = o.pointSize[0];
-    storeCodes(slot, out);
-  }
-
-  // A shaded vertex's clip codes, and its window position where the
-  // triangles that use it need no clipping.
-  void storeCodes(size_t slot, const float* out) const {
     scratch_.codes[slot * 2] = planes_.outsideCode(out);
-    const uint32_t clip = planes_.clipCode(out);
-    scratch_.codes[slot * 2 + 1] = clip;
-    if (clip == 0 && out[3] > 0.0f && finitePosition(out))
-      scratch_.snapped[slot] = setup::snapVertex(transform_, out);
+    scratch_.codes[slot * 2 + 1] = planes_.clipCode(out);
   }
 
   void runSegment(uint32_t begin, uint32_t count) {
@@ -493,9 +482,7 @@ class DrawContext {
     }
     const uint32_t clip = c[slot[0] * 2 + 1] | c[slot[1] * 2 + 1] | c[slot[2] * 2 + 1];
     if (!clip) {
-      const setup::SnappedVertex* snapped[3] = {&scratch_.snapped[slot[0]], &scratch_.snapped[slot[1]],
-                                                &scratch_.snapped[slot[2]]};
-      rasterTriangle(v, primitiveId, flat, sink, snapped);
+      rasterTriangle(v, primitiveId, flat, sink);
       return;
     }
     ++sink.stats.primitivesClipped;
@@ -509,9 +496,7 @@ class DrawContext {
     }
   }
 
-  // `snapped`: the vertices' window positions (null: computed here).
-  void rasterTriangle(const float* const v[3], uint32_t primitiveId, const float* flat, TriangleSink& sink,
-                      const setup::SnappedVertex* const snapped[3] = nullptr) {
+  void rasterTriangle(const float* const v[3], uint32_t primitiveId, const float* flat, TriangleSink& sink) {
     // Only a degenerate cut can leave w <= 0 after clipping; nothing to draw.
     if (!(v[0][3] > 0.0f && v[1][3] > 0.0f && v[2][3] > 0.0f)) {
       ++sink.stats.primitivesCulledArea;
@@ -530,7 +515,7 @@ class DrawContext {
       b = &scratch_.batch[batchSize_];
     }
     setup::TriangleSetup& t = b ? b->setup : local;
-    switch (setup::setupTriangle(setup_, v, t, snapped)) {
+    switch (setup::setupTriangle(setup_, v, t)) {
       case setup::SetupResult::CulledFace: ++sink.stats.primitivesCulledFace; return;
       case setup::SetupResult::CulledArea: ++sink.stats.primitivesCulledArea; return;
       case setup::SetupResult::Ok: break;

@@ -41,15 +41,13 @@ float polygonOffset(const TriangleSetupContext& ctx, const TriangleSetup& t) {
 }
 }  // namespace
 
-SetupResult setupTriangle(const TriangleSetupContext& ctx, const float* const v[3], TriangleSetup& t,
-                          const SnappedVertex* const snapped[3]) {
+SetupResult setupTriangle(const TriangleSetupContext& ctx, const float* const v[3], TriangleSetup& t) {
   WindowPosition w[3];
+  for (int i = 0; i < 3; ++i) w[i] = ctx.viewport.apply(v[i]);
   int64_t x[3], y[3];
   for (int i = 0; i < 3; ++i) {
-    const SnappedVertex s = snapped ? *snapped[i] : snapVertex(ctx.viewport, v[i]);
-    w[i] = s.window;
-    x[i] = s.x;
-    y[i] = s.y;
+    x[i] = toFixed(w[i].x);
+    y[i] = toFixed(w[i].y);
   }
   const int64_t area2 = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
   if (area2 == 0) return SetupResult::CulledArea;

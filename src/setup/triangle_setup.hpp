@@ -100,27 +100,11 @@ struct TriangleSetupContext {
 
 enum class SetupResult { Ok, CulledFace, CulledArea };
 
+// Sets up the triangle (v0, v1, v2): each points at a vertex in the ClipVertex
+// layout (clip position, then varyings), after clipping.
+SetupResult setupTriangle(const TriangleSetupContext& ctx, const float* const v[3], TriangleSetup& out);
+
 // Fixed-point coordinate for an image-space float coordinate (round to nearest even).
 int64_t toFixed(float v);
-
-// A vertex's window position and its fixed-point x, y: what setup computes
-// for each vertex of a triangle. The fast path keeps one per shaded vertex
-// (inside the clip volume, w > 0), so that the six or so triangles of a mesh
-// that share it reuse its division and snapping; the same function makes
-// both, so they are the same bits.
-struct SnappedVertex {
-  WindowPosition window;
-  int64_t x, y;
-};
-inline SnappedVertex snapVertex(const ViewportTransform& viewport, const float* clip) {
-  const WindowPosition w = viewport.apply(clip);
-  return {w, toFixed(w.x), toFixed(w.y)};
-}
-
-// Sets up the triangle (v0, v1, v2): each points at a vertex in the ClipVertex
-// layout (clip position, then varyings), after clipping. `snapped`, where
-// given, holds snapVertex of each (else setup computes them).
-SetupResult setupTriangle(const TriangleSetupContext& ctx, const float* const v[3], TriangleSetup& out,
-                          const SnappedVertex* const snapped[3] = nullptr);
 
 }  // namespace tessera::setup

@@ -1,8 +1,5 @@
 #include "setup/triangle_setup.hpp"
 
-#include <bit>
-#include <cstdint>
-
 #include <gtest/gtest.h>
 
 namespace tessera::setup {
@@ -87,51 +84,6 @@ TEST(TriangleSetup, EdgeFunctionsAreExactAtPixelCentres) {
   EXPECT_EQ(e[0], 0);
   EXPECT_FALSE(t.covers(e));
   EXPECT_EQ(e[0] + e[1] + e[2], t.area2);
-}
-
-// The fast path snaps each shaded vertex once (snapVertex) and hands the
-// results to setup: the triangle must be the same bits as when setup snaps
-// the vertices itself, and the snapped values depend on the vertex alone.
-TEST(TriangleSetup, SnappedVerticesGiveTheSameSetup) {
-  TriangleSetupContext ctx = context16();
-  ctx.varyingCount = 1;
-  uint32_t seed = 12345;
-  auto next = [&seed] {
-    seed = seed * 1664525u + 1013904223u;
-    return float(seed >> 8) / float(1u << 24);
-  };
-  int ok = 0;
-  for (int n = 0; n < 2000; ++n) {
-    Vertex v[3];
-    for (Vertex& p : v) {
-      const float w = 0.25f + 3.0f * next();
-      p = Vertex{{(2.4f * next() - 1.2f) * w, (2.4f * next() - 1.2f) * w, next() * w, w, next()}};
-    }
-    const float* clip[3] = {v[0].f, v[1].f, v[2].f};
-    const SnappedVertex s[3] = {snapVertex(ctx.viewport, v[0].f), snapVertex(ctx.viewport, v[1].f),
-                                snapVertex(ctx.viewport, v[2].f)};
-    const SnappedVertex* snapped[3] = {&s[0], &s[1], &s[2]};
-    TriangleSetup a, b;
-    const SetupResult ra = setupTriangle(ctx, clip, a), rb = setupTriangle(ctx, clip, b, snapped);
-    ASSERT_EQ(ra, rb) << n;
-    if (ra != SetupResult::Ok) continue;
-    ++ok;
-    for (int i = 0; i < 3; ++i) {
-      EXPECT_EQ(a.x[i], b.x[i]);
-      EXPECT_EQ(a.y[i], b.y[i]);
-      EXPECT_EQ(std::bit_cast<uint32_t>(a.z[i]), std::bit_cast<uint32_t>(b.z[i]));
-      EXPECT_EQ(std::bit_cast<uint32_t>(a.invW[i]), std::bit_cast<uint32_t>(b.invW[i]));
-    }
-    EXPECT_EQ(a.area2, b.area2);
-    EXPECT_EQ(a.bounds.x0, b.bounds.x0);
-    EXPECT_EQ(a.bounds.y1, b.bounds.y1);
-    EXPECT_EQ(a.frontFacing, b.frontFacing);
-  }
-  EXPECT_GT(ok, 500);  // most random triangles set up
-  // A vertex's snapped position is its own: the same wherever it is used.
-  const SnappedVertex p = snapVertex(ctx.viewport, at(3.3f, 7.9f).f);
-  EXPECT_EQ(p.x, toFixed(3.3f));
-  EXPECT_EQ(p.y, toFixed(7.9f));
 }
 
 TEST(TriangleSetup, SlopeScaledDepthBiasFollowsTheFormula) {
