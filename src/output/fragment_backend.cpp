@@ -57,10 +57,11 @@ FragmentBackend::FragmentBackend(const Framebuffer& fb, const PipelineState& sta
   for (int t = 0; t < int(fb.colors.size()); ++t) {
     ColorTarget* c = fb.colors[size_t(t)];
     if (c && c->format() == ColorFormat::RGBA8_UNorm) {
-      colorWindow_[t] = PixelWindow::of(reinterpret_cast<uint32_t*>(c->pixel(0, 0)), c->width());
+      targetColor_[t] = PixelWindow::of(reinterpret_cast<uint32_t*>(c->pixel(0, 0)), c->width());
+      colorWindow_[t] = targetColor_[t];
     }
   }
-  if (ds) depthWindow_ = PixelWindow::of(fb.depthStencil->depthRow(0), ds->width());
+  if (ds) depthWindow_ = targetDepth_ = PixelWindow::of(fb.depthStencil->depthRow(0), ds->width());
   if (spans_) resolveSpanTargets();
 }
 
@@ -88,7 +89,7 @@ void FragmentBackend::beginTileMemory(TileMemory& memory, int x0, int y0, int x1
     if (start.clearedColors & (1u << t)) {
       fillPixels(local, x0, y0, w, h, start.colorWords[t]);
     } else {
-      copyPixels(colorWindow_[t], local, x0, y0, w, h);
+      copyPixels(targetColor_[t], local, x0, y0, w, h);
     }
     colorWindow_[t] = local;
   }
@@ -97,7 +98,7 @@ void FragmentBackend::beginTileMemory(TileMemory& memory, int x0, int y0, int x1
     if (start.depthCleared) {
       fillPixels(local, x0, y0, w, h, start.depthWord);
     } else {
-      copyPixels(depthWindow_, local, x0, y0, w, h);
+      copyPixels(targetDepth_, local, x0, y0, w, h);
     }
     depthWindow_ = local;
     tileDepthWritten_ = start.depthCleared || state_.depth.writeEnable;
@@ -108,16 +109,12 @@ void FragmentBackend::endTileMemory() {
   const int w = tileX1_ - tileX0_, h = tileY1_ - tileY0_;
   for (uint32_t m = tileColorSlots_; m; m &= m - 1) {
     const int t = std::countr_zero(m);
-    ColorTarget* c = fb_.colors[size_t(t)];
-    const PixelWindow target = PixelWindow::of(reinterpret_cast<uint32_t*>(c->pixel(0, 0)), c->width());
-    copyPixels(colorWindow_[t], target, tileX0_, tileY0_, w, h);
-    colorWindow_[t] = target;
+    copyPixels(colorWindow_[t], targetColor_[t], tileX0_, tileY0_, w, h);
+    colorWindow_[t] = targetColor_[t];
   }
   if (depthStencilActive_) {
-    DepthStencilTarget& ds = *fb_.depthStencil;
-    const PixelWindow target = PixelWindow::of(ds.depthRow(0), ds.width());
-    if (tileDepthWritten_) copyPixels(depthWindow_, target, tileX0_, tileY0_, w, h);
-    depthWindow_ = target;
+    if (tileDepthWritten_) copyPixels(depthWindow_, targetDepth_, tileX0_, tileY0_, w, h);
+    depthWindow_ = targetDepth_;
   }
 }
 

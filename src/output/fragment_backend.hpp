@@ -162,6 +162,7 @@ class alignas(64) FragmentBackend {
   // tile memory's while a tile is rendered there.
   PixelWindow colorWindow_[kMaxColorTargets];
   PixelWindow depthWindow_;
+  PixelWindow targetColor_[kMaxColorTargets], targetDepth_;  // the targets' own
   uint32_t tileColorSlots_ = 0;
   int tileX0_ = 0, tileY0_ = 0, tileX1_ = 0, tileY1_ = 0;  // the tile in tile memory (x1 > x0)
   bool tileDepthWritten_ = false;                          // it must be written back

@@ -202,37 +202,63 @@ template <int N> Mask<N> select(Mask<N> m, Mask<N> a, Mask<N> b) {
 inline float select(bool m, float a, float b) { return m ? a : b; }
 inline int32_t select(bool m, int32_t a, int32_t b) { return m ? a : b; }
 
-// min/max are defined as comparisons: min(a, b) = a < b ? a : b. With a NaN
-// operand the result is b, at every width.
-// x86's MINPS / MAXPS compute exactly these (the second operand where either
-// is NaN or both are zeros): one instruction where the compare and blend of
-// select() are two.
-template <int N> Float<N> min(Float<N> a, Float<N> b) {
-  using V = typename Float<N>::Vec;
-#if defined(__AVX512F__)
-  if constexpr (N == 16)
-    return Float<N>::fromVector(V(_mm512_mask_min_ps(__m512(a.v), 0xFFFF, __m512(a.v), __m512(b.v))));
-#endif
 #if defined(__AVX__)
-  if constexpr (N == 8) return Float<N>::fromVector(V(_mm256_min_ps(__m256(a.v), __m256(b.v))));
+namespace detail {
+// op4 / op8 / op16 applied to the 4-, 8- or 16-lane pieces of the operands (N = 4, 8, 16): the SSE4.1 /
+// AVX / AVX-512 forms of abs, sqrt, floor, ceil, roundEven, trunc, min and max below, which give the same
+// bits as the scalar functions (sqrt is correctly rounded, rounding to an integer is exact, abs clears
+// the sign bit, MINPS / MAXPS return the second operand for NaNs and zeros, as a < b ? a : b does).
+// Without AVX-512, 16 lanes are two 8-lane pieces. (The AVX-512 forms are the masked ones with every
+// lane set: GCC 12's unmasked ones start from an undefined vector and warn about it.)
+template <int N, class Op4, class Op8, class Op16, class... Operands>
+[[gnu::always_inline]] inline Float<N> byPieces(Op4 op4, Op8 op8, [[maybe_unused]] Op16 op16, Operands... a) {
+  using V = typename Float<N>::Vec;
+  if constexpr (N == 4) {
+    return Float<N>::fromVector(V(op4(__m128(a.v)...)));
+  } else if constexpr (N == 8) {
+    return Float<N>::fromVector(V(op8(__m256(a.v)...)));
+  } else {
+#if defined(__AVX512F__)
+    return Float<N>::fromVector(V(op16(__m512(a.v)...)));
 #endif
-#if defined(__SSE__)
-  if constexpr (N == 4) return Float<N>::fromVector(V(_mm_min_ps(__m128(a.v), __m128(b.v))));
+    using V8 = VectorOf<float, 8>;
+    const V8 lo = V8(op8(__m256(__builtin_shufflevector(a.v, a.v, 0, 1, 2, 3, 4, 5, 6, 7))...));
+    const V8 hi = V8(op8(__m256(__builtin_shufflevector(a.v, a.v, 8, 9, 10, 11, 12, 13, 14, 15))...));
+    return Float<N>::fromVector(
+        __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
+  }
+}
+}  // namespace detail
+#if defined(__AVX512F__)
+#define TESSERA_SIMD_OP16(op16) [](__m512 x) { return op16; }
+#define TESSERA_SIMD_OP16_2(op16) [](__m512 x, __m512 y) { return op16; }
+#else
+#define TESSERA_SIMD_OP16(op16) [](int) { return 0; }
+#define TESSERA_SIMD_OP16_2(op16) [](int, int) { return 0; }
 #endif
+#define TESSERA_SIMD_PIECES(N, a, op4, op8, op16)                                        \
+  if constexpr (N > 1)                                                                   \
+  return detail::byPieces<N>([](__m128 x) { return op4; }, [](__m256 x) { return op8; }, \
+                             TESSERA_SIMD_OP16(op16), a)
+// The same for two operands x, y.
+#define TESSERA_SIMD_PIECES2(N, a, b, op4, op8, op16)                                                        \
+  if constexpr (N > 1)                                                                                       \
+  return detail::byPieces<N>([](__m128 x, __m128 y) { return op4; }, [](__m256 x, __m256 y) { return op8; }, \
+                             TESSERA_SIMD_OP16_2(op16), a, b)
+#else
+#define TESSERA_SIMD_PIECES(N, a, op4, op8, op16) static_cast<void>(0)
+#define TESSERA_SIMD_PIECES2(N, a, b, op4, op8, op16) static_cast<void>(0)
+#endif
+
+// min/max are defined as comparisons: min(a, b) = a < b ? a : b. With a NaN
+// operand, or two zeros, the result is b, at every width: MINPS / MAXPS
+// compute exactly that, in one instruction where select() takes two.
+template <int N> Float<N> min(Float<N> a, Float<N> b) {
+  TESSERA_SIMD_PIECES2(N, a, b, _mm_min_ps(x, y), _mm256_min_ps(x, y), _mm512_mask_min_ps(x, 0xFFFF, x, y));
   return select(a < b, a, b);
 }
 template <int N> Float<N> max(Float<N> a, Float<N> b) {
-  using V = typename Float<N>::Vec;
-#if defined(__AVX512F__)
-  if constexpr (N == 16)
-    return Float<N>::fromVector(V(_mm512_mask_max_ps(__m512(a.v), 0xFFFF, __m512(a.v), __m512(b.v))));
-#endif
-#if defined(__AVX__)
-  if constexpr (N == 8) return Float<N>::fromVector(V(_mm256_max_ps(__m256(a.v), __m256(b.v))));
-#endif
-#if defined(__SSE__)
-  if constexpr (N == 4) return Float<N>::fromVector(V(_mm_max_ps(__m128(a.v), __m128(b.v))));
-#endif
+  TESSERA_SIMD_PIECES2(N, a, b, _mm_max_ps(x, y), _mm256_max_ps(x, y), _mm512_mask_max_ps(x, 0xFFFF, x, y));
   return select(a > b, a, b);
 }
 inline float min(float a, float b) { return a < b ? a : b; }
@@ -241,45 +267,6 @@ template <int N> Int<N> min(Int<N> a, Int<N> b) { return select(a < b, a, b); }
 template <int N> Int<N> max(Int<N> a, Int<N> b) { return select(a > b, a, b); }
 
 template <class F> F clamp(F x, F lo, F hi) { return min(max(x, lo), hi); }
-
-#if defined(__AVX__)
-namespace detail {
-// op4 / op8 / op16 applied to the 4-, 8- or 16-lane pieces of a (N = 4, 8, 16): the SSE4.1 / AVX /
-// AVX-512 forms of abs, sqrt, floor, ceil, roundEven and trunc below, which give the same bits as the
-// scalar std:: functions (sqrt is correctly rounded, rounding to an integer is exact, abs clears the
-// sign bit). Without AVX-512, 16 lanes are two 8-lane pieces. (The AVX-512 forms are the masked ones
-// with every lane set: GCC 12's unmasked ones start from an undefined vector and warn about it.)
-template <int N, class Op4, class Op8, class Op16>
-[[gnu::always_inline]] inline Float<N> byPieces(Float<N> a, Op4 op4, Op8 op8, [[maybe_unused]] Op16 op16) {
-  using V = typename Float<N>::Vec;
-  if constexpr (N == 4) {
-    return Float<N>::fromVector(V(op4(__m128(a.v))));
-  } else if constexpr (N == 8) {
-    return Float<N>::fromVector(V(op8(__m256(a.v))));
-  } else {
-#if defined(__AVX512F__)
-    return Float<N>::fromVector(V(op16(__m512(a.v))));
-#endif
-    using V8 = VectorOf<float, 8>;
-    const V8 lo = V8(op8(__m256(__builtin_shufflevector(a.v, a.v, 0, 1, 2, 3, 4, 5, 6, 7))));
-    const V8 hi = V8(op8(__m256(__builtin_shufflevector(a.v, a.v, 8, 9, 10, 11, 12, 13, 14, 15))));
-    return Float<N>::fromVector(
-        __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
-  }
-}
-}  // namespace detail
-#if defined(__AVX512F__)
-#define TESSERA_SIMD_OP16(op16) [](__m512 x) { return op16; }
-#else
-#define TESSERA_SIMD_OP16(op16) [](int) { return 0; }
-#endif
-#define TESSERA_SIMD_PIECES(N, a, op4, op8, op16) \
-  if constexpr (N > 1)                            \
-  return detail::byPieces<N>(                     \
-      a, [](__m128 x) { return op4; }, [](__m256 x) { return op8; }, TESSERA_SIMD_OP16(op16))
-#else
-#define TESSERA_SIMD_PIECES(N, a, op4, op8, op16) static_cast<void>(0)
-#endif
 
 template <int N> Float<N> abs(Float<N> a) {
   TESSERA_SIMD_PIECES(N, a, _mm_andnot_ps(_mm_set1_ps(-0.0f), x), _mm256_andnot_ps(_mm256_set1_ps(-0.0f), x),
@@ -324,7 +311,9 @@ template <int N> Float<N> trunc(Float<N> a) {
   return r;
 }
 #undef TESSERA_SIMD_PIECES
+#undef TESSERA_SIMD_PIECES2
 #undef TESSERA_SIMD_OP16
+#undef TESSERA_SIMD_OP16_2
 inline float abs(float a) { return std::fabs(a); }
 inline float sqrt(float a) { return std::sqrt(a); }
 inline float floor(float a) { return std::floor(a); }
