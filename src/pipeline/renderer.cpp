@@ -26,6 +26,7 @@
 #include "pipeline/thread_pool.hpp"
 #include "pipeline/validate.hpp"
 #include "raster/rasterizer.hpp"
+#include "setup/triangle_cull.hpp"
 #include "setup/triangle_setup.hpp"
 
 namespace tessera {
@@ -600,16 +601,23 @@ class DrawContext {
     auto setUpPart = [&](uint32_t part, int) {
       SetupPart& out = scratch_.parts[part];
       out.clear();
-      TriangleSink sink{*this, partStats[part].value, &out};
+      PipelineStats& stats = partStats[part].value;
+      TriangleSink sink{*this, stats, &out};
       const size_t end = std::min(n, (part + 1) * per);
-      for (size_t i = part * per; i < end; ++i) {
-        PendingTriangle p;
-        if (!source(i, p, partStats[part].value)) continue;
-        const size_t slot[3] = {p.slot[0], p.slot[1], p.slot[2]};
-        const float* v[3];
-        for (int k = 0; k < 3; ++k) v[k] = scratch_.shaded.data() + slot[k] * stride;
-        const float* flat = scratch_.shaded.data() + size_t(p.provoking) * stride + layout_.varyingOffset();
-        drawTriangle(v, slot, p.primitiveId, flat, sink);
+      PendingTriangle group[kCullLanes];
+      for (size_t i = part * per; i < end;) {
+        int count = 0;
+        for (; i < end && count < kCullLanes; ++i) count += source(i, group[count], stats) ? 1 : 0;
+        const uint32_t culled = cullGroup(group, count, stats);
+        for (int g = 0; g < count; ++g) {
+          if ((culled >> g) & 1u) continue;
+          const PendingTriangle& p = group[g];
+          const size_t slot[3] = {p.slot[0], p.slot[1], p.slot[2]};
+          const float* v[3];
+          for (int k = 0; k < 3; ++k) v[k] = scratch_.shaded.data() + slot[k] * stride;
+          const float* flat = scratch_.shaded.data() + size_t(p.provoking) * stride + layout_.varyingOffset();
+          drawTriangle(v, slot, p.primitiveId, flat, sink);
+        }
       }
     };
     if (vertexPool_) {
@@ -625,6 +633,49 @@ class DrawContext {
         if (batch_.size() == size_t(kTriangleBatch)) flushBatch();
       }
     }
+  }
+
+  // The front of setup (setup/triangle_cull.hpp) for up to kCullLanes
+  // triangles at once: returns the lanes of those it culls, counted as
+  // setupTriangle's results would be. Triangles that drawTriangle would
+  // reject or clip, or whose w is not positive, are left to it.
+  static constexpr int kCullLanes = 16;
+  uint32_t cullGroup(const PendingTriangle* group, int count, PipelineStats& stats) const {
+    const uint32_t* codes = scratch_.codes.data();
+    const size_t stride = size_t(layout_.floatCount);
+    alignas(64) float clip[3][4][kCullLanes];
+    uint32_t eligible = 0;
+    for (int g = 0; g < count; ++g) {
+      const uint32_t* slot = group[g].slot;
+      if (codes[slot[0] * 2] & codes[slot[1] * 2] & codes[slot[2] * 2]) continue;
+      if (codes[slot[0] * 2 + 1] | codes[slot[1] * 2 + 1] | codes[slot[2] * 2 + 1]) continue;
+      bool positive = true;
+      for (int k = 0; k < 3; ++k) {
+        const float* v = scratch_.shaded.data() + size_t(slot[k]) * stride;
+        for (int c = 0; c < 4; ++c) clip[k][c][g] = v[c];
+        positive = positive && v[3] > 0.0f;
+      }
+      if (positive) eligible |= 1u << g;
+    }
+    if (!eligible) return 0;
+    // Lanes without a triangle compute the first one's again.
+    using F = Float<kCullLanes>;
+    using I = simd::Int<kCullLanes>;
+    I laneBit;
+    for (int g = 0; g < kCullLanes; ++g) laneBit.set(g, int32_t(1u << g));
+    const simd::Mask<kCullLanes> live = !((laneBit & I(int32_t(eligible))) == I(0));
+    const int first = std::countr_zero(eligible);
+    setup::ClipTriangles<kCullLanes> lanes;
+    for (int k = 0; k < 3; ++k) {
+      F* const out[4] = {&lanes.x[k], &lanes.y[k], &lanes.z[k], &lanes.w[k]};
+      for (int c = 0; c < 4; ++c) *out[c] = simd::select(live, F::load(clip[k][c]), F(clip[k][c][first]));
+    }
+    const I result = setup::snapTriangles(setup_, lanes).result;
+    const uint32_t face = simd::bits(result == I(int32_t(setup::SetupResult::CulledFace))) & eligible;
+    const uint32_t area = simd::bits(result == I(int32_t(setup::SetupResult::CulledArea))) & eligible;
+    stats.primitivesCulledFace += uint64_t(std::popcount(face));
+    stats.primitivesCulledArea += uint64_t(std::popcount(area));
+    return face | area;
   }
 
   // Renders the batched triangles: binned into screen tiles in submission

@@ -3,15 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "setup/triangle_cull.hpp"
+
 namespace tessera::setup {
 
 int64_t toFixed(float v) { return int64_t(std::nearbyint(v * float(kSubpixelOne))); }
 
 namespace {
-// floor(a / 2^kSubpixelBits) and ceil(a / 2^kSubpixelBits); >> is arithmetic in C++20.
-int64_t floorPixels(int64_t a) { return a >> kSubpixelBits; }
-int64_t ceilPixels(int64_t a) { return -((-a) >> kSubpixelBits); }
-
 // The polygon offset of Direct3D / OpenGL: slope * max(|dz/dx|, |dz/dy|) + constant * r.
 float polygonOffset(const TriangleSetupContext& ctx, const TriangleSetup& t) {
   if (ctx.biasConstant == 0.0f && ctx.biasSlope == 0.0f) return 0.0f;
@@ -42,58 +40,29 @@ float polygonOffset(const TriangleSetupContext& ctx, const TriangleSetup& t) {
 }  // namespace
 
 SetupResult setupTriangle(const TriangleSetupContext& ctx, const float* const v[3], TriangleSetup& t) {
-  WindowPosition w[3];
-  for (int i = 0; i < 3; ++i) w[i] = ctx.viewport.apply(v[i]);
-  int64_t x[3], y[3];
+  ClipTriangles<1> clip;
   for (int i = 0; i < 3; ++i) {
-    x[i] = toFixed(w[i].x);
-    y[i] = toFixed(w[i].y);
+    clip.x[i] = v[i][0], clip.y[i] = v[i][1], clip.z[i] = v[i][2], clip.w[i] = v[i][3];
   }
+  const SnappedTriangles<1> s = snapTriangles(ctx, clip);
+  const auto result = SetupResult(s.result[0]);
+  if (result != SetupResult::Ok) return result;
+  int64_t x[3], y[3];
+  for (int i = 0; i < 3; ++i) x[i] = s.x[i][0], y[i] = s.y[i][0];
   const int64_t area2 = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
-  if (area2 == 0) return SetupResult::CulledArea;
-
-  // Seen in the image, counter-clockwise means area2 < 0 (y points down).
-  const bool counterClockwise = area2 < 0;
-  t.frontFacing = (ctx.frontFace == FrontFace::CounterClockwise) == counterClockwise;
-  switch (ctx.cullMode) {
-    case CullMode::None: break;
-    case CullMode::Front:
-      if (t.frontFacing) return SetupResult::CulledFace;
-      break;
-    case CullMode::Back:
-      if (!t.frontFacing) return SetupResult::CulledFace;
-      break;
-    case CullMode::FrontAndBack: return SetupResult::CulledFace;
-  }
-
-  // Pixels px whose centre px * 256 + 128 lies within the bounding box;
-  // before the copies below, since most triangles of a dense mesh have none.
-  const int64_t half = kSubpixelOne / 2;
-  const int64_t minX = std::min({x[0], x[1], x[2]}), maxX = std::max({x[0], x[1], x[2]});
-  const int64_t minY = std::min({y[0], y[1], y[2]}), maxY = std::max({y[0], y[1], y[2]});
-  if (ctx.samples > 1) {
-    // Samples lie anywhere in [x, x + 1): every pixel the bounding box touches.
-    t.bounds.x0 = int(std::max<int64_t>(floorPixels(minX), ctx.scissor.x0));
-    t.bounds.y0 = int(std::max<int64_t>(floorPixels(minY), ctx.scissor.y0));
-    t.bounds.x1 = int(std::min<int64_t>(floorPixels(maxX) + 1, ctx.scissor.x1));
-    t.bounds.y1 = int(std::min<int64_t>(floorPixels(maxY) + 1, ctx.scissor.y1));
-  } else {
-    t.bounds.x0 = int(std::max<int64_t>(ceilPixels(minX - half), ctx.scissor.x0));
-    t.bounds.y0 = int(std::max<int64_t>(ceilPixels(minY - half), ctx.scissor.y0));
-    t.bounds.x1 = int(std::min<int64_t>(floorPixels(maxX - half) + 1, ctx.scissor.x1));
-    t.bounds.y1 = int(std::min<int64_t>(floorPixels(maxY - half) + 1, ctx.scissor.y1));
-  }
-  if (t.bounds.x0 >= t.bounds.x1 || t.bounds.y0 >= t.bounds.y1) return SetupResult::CulledArea;
+  const bool counterClockwise = s.counterClockwise[0];
+  t.frontFacing = s.frontFacing[0];
+  t.bounds = {s.x0[0], s.y0[0], s.x1[0], s.y1[0]};
 
   // Reorder to area2 > 0 by swapping vertices 1 and 2.
   const int order[3] = {0, counterClockwise ? 2 : 1, counterClockwise ? 1 : 2};
   for (int i = 0; i < 3; ++i) {
-    const int s = order[i];
-    t.x[i] = x[s];
-    t.y[i] = y[s];
-    t.z[i] = w[s].z;
-    t.invW[i] = w[s].invW;
-    const float* src = v[s] + 4;
+    const int o = order[i];
+    t.x[i] = x[o];
+    t.y[i] = y[o];
+    t.z[i] = s.z[o][0];
+    t.invW[i] = s.invW[o][0];
+    const float* src = v[o] + 4;
     for (int k = 0; k < ctx.varyingCount; ++k) t.varyings[size_t(k)][i] = src[k];
   }
   t.area2 = counterClockwise ? -area2 : area2;

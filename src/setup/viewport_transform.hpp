@@ -24,9 +24,18 @@ struct ViewportTransform {
   ViewportTransform(const Viewport& vp, Convention convention, int targetHeight);
 
   WindowPosition apply(const float* clip) const {
-    const float invW = 1.0f / clip[3];
-    const float xd = clip[0] * invW, yd = clip[1] * invW, zd = clip[2] * invW;
-    return {xd * halfWidth + centerX, centerY - yd * halfHeight, zd * depthScale + depthOffset, invW};
+    WindowPosition p;
+    apply(clip[0], clip[1], clip[2], clip[3], p.x, p.y, p.z, p.invW);
+    return p;
+  }
+  // The same for any lane type F (float, or simd::Float<N> for N vertices
+  // at once): the same operations, so the same bits in every lane.
+  template <class F> void apply(F x, F y, F z, F w, F& wx, F& wy, F& wz, F& invW) const {
+    invW = F(1.0f) / w;
+    const F xd = x * invW, yd = y * invW, zd = z * invW;
+    wx = xd * F(halfWidth) + F(centerX);
+    wy = F(centerY) - yd * F(halfHeight);
+    wz = zd * F(depthScale) + F(depthOffset);
   }
 };
 

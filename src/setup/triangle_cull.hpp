@@ -1,0 +1,94 @@
+// The front of triangle setup, lane-generic: the viewport transform, snapping
+// to fixed point, the signed area, face culling and the bounding box of the
+// pixel centres (or samples) a triangle may cover. It decides, before any
+// other setup work, whether a triangle is drawn at all.
+//
+// setupTriangle runs it on one triangle (N = 1). The fast path's front end
+// runs it on 16 triangles at once to drop the culled ones (three in four of a
+// closed mesh's small triangles: its back faces, and front faces that cover
+// no pixel centre) before the scalar setup of the rest. One source, the same
+// operations per lane, so both decide every triangle alike.
+#pragma once
+
+#include <cstdint>
+
+#include <tessera/core/limits.hpp>
+#include <tessera/simd/lanes.hpp>
+
+#include "setup/triangle_setup.hpp"
+
+namespace tessera::setup {
+
+// Vertex i of N triangles in clip coordinates, lane k being triangle k.
+template <int N> struct ClipTriangles { Float<N> x[3], y[3], z[3], w[3]; };
+
+// What the front of setup found, per lane.
+template <int N> struct SnappedTriangles {
+  simd::Int<N> x[3], y[3];         // fixed-point image coordinates, vertices in their given order
+  Float<N> z[3], invW[3];          // window depth, 1 / clip w
+  simd::Mask<N> counterClockwise;  // as seen in the image (the signed area is negative)
+  simd::Mask<N> frontFacing;
+  simd::Int<N> x0, y0, x1, y1;  // TriangleSetup::bounds
+  simd::Int<N> result;          // a SetupResult
+};
+
+// Inside the guard band (as every triangle that reaches setup is), window
+// coordinates times 2^kSubpixelBits stay below 2^24 in magnitude: exact in
+// float once rounded, and in int32; the signed area, a difference of
+// products of 25-bit differences, is exact in double.
+template <int N>
+[[gnu::always_inline]] inline SnappedTriangles<N> snapTriangles(const TriangleSetupContext& ctx,
+                                                                const ClipTriangles<N>& c) {
+  using F = Float<N>;
+  using I = simd::Int<N>;
+  using M = simd::Mask<N>;
+  SnappedTriangles<N> s;
+  for (int i = 0; i < 3; ++i) {
+    F wx, wy;
+    ctx.viewport.apply(c.x[i], c.y[i], c.z[i], c.w[i], wx, wy, s.z[i], s.invW[i]);
+    // toFixed: round to nearest even of v * 2^kSubpixelBits.
+    s.x[i] = simd::toInt(simd::roundEven(wx * F(float(kSubpixelOne))));
+    s.y[i] = simd::toInt(simd::roundEven(wy * F(float(kSubpixelOne))));
+  }
+  using D = simd::detail::VectorOf<double, N>;
+  auto toDouble = [](I v) { return __builtin_convertvector(v.v, D); };
+  const D area2 = toDouble(s.x[1] - s.x[0]) * toDouble(s.y[2] - s.y[0]) -
+                  toDouble(s.x[2] - s.x[0]) * toDouble(s.y[1] - s.y[0]);
+  using IntVec = typename I::Vec;
+  const M zeroArea = M::fromVector(__builtin_convertvector(area2 == D{}, IntVec));
+  s.counterClockwise = M::fromVector(__builtin_convertvector(area2 < D{}, IntVec));
+  s.frontFacing = ctx.frontFace == FrontFace::CounterClockwise ? s.counterClockwise : !s.counterClockwise;
+  M culledFace(false);
+  switch (ctx.cullMode) {
+    case CullMode::None: break;
+    case CullMode::Front: culledFace = s.frontFacing; break;
+    case CullMode::Back: culledFace = !s.frontFacing; break;
+    case CullMode::FrontAndBack: culledFace = M(true); break;
+  }
+
+  // Pixels px whose centre px * 256 + 128 lies within the bounding box; with
+  // samples anywhere in [px, px + 1), every pixel the box touches.
+  const I minX = simd::min(simd::min(s.x[0], s.x[1]), s.x[2]),
+          maxX = simd::max(simd::max(s.x[0], s.x[1]), s.x[2]);
+  const I minY = simd::min(simd::min(s.y[0], s.y[1]), s.y[2]),
+          maxY = simd::max(simd::max(s.y[0], s.y[1]), s.y[2]);
+  constexpr int kBits = kSubpixelBits;
+  if (ctx.samples > 1) {
+    s.x0 = minX >> kBits, s.y0 = minY >> kBits;
+    s.x1 = (maxX >> kBits) + I(1), s.y1 = (maxY >> kBits) + I(1);
+  } else {
+    const I half(kSubpixelOne / 2);
+    // ceil(a / 256) = -floor(-a / 256); >> is arithmetic.
+    s.x0 = I(0) - ((half - minX) >> kBits), s.y0 = I(0) - ((half - minY) >> kBits);
+    s.x1 = ((maxX - half) >> kBits) + I(1), s.y1 = ((maxY - half) >> kBits) + I(1);
+  }
+  s.x0 = simd::max(s.x0, I(ctx.scissor.x0)), s.y0 = simd::max(s.y0, I(ctx.scissor.y0));
+  s.x1 = simd::min(s.x1, I(ctx.scissor.x1)), s.y1 = simd::min(s.y1, I(ctx.scissor.y1));
+  const M empty = !((s.x0 < s.x1) & (s.y0 < s.y1));
+
+  const I face(int32_t(SetupResult::CulledFace)), area(int32_t(SetupResult::CulledArea));
+  s.result = simd::select(zeroArea, area, simd::select(culledFace, face, simd::select(empty, area, I(0))));
+  return s;
+}
+
+}  // namespace tessera::setup
