@@ -116,6 +116,21 @@ TEST(FunctionsTest, Log2AndLogAccuracy) {
   EXPECT_WORST_LE(sweepBits(fe, re, 0.5f, 2.0f, 7), 1.0);
 }
 
+// log2Float (the samplers' level of detail) is accurate in absolute terms: within 1.2e-7 of log2 where
+// |log2 x| <= 1, and within 1.2e-7 |log2 x| beyond, in every binade, subnormals included; exact at
+// powers of two.
+TEST(FunctionsTest, Log2FloatIsWithinAnUlpOfLog2sMagnitude) {
+  double worst = 0;
+  for (uint32_t b = 1; b < 0x7f800000u; b += 101) {
+    const float x = fromBits(b);
+    const double r = std::log2(double(x));
+    worst = std::max(worst, std::fabs(double(log2Float(x)) - r) / std::max(1.0, std::fabs(r)));
+  }
+  EXPECT_LE(worst, 1.2e-7);
+  EXPECT_GT(worst, 0.0);  // the sweep reached inexact results
+  for (int k = -149; k < 128; ++k) EXPECT_EQ(log2Float(std::ldexp(1.0f, k)), float(k)) << k;
+}
+
 TEST(FunctionsTest, PowAccuracy) {
   std::mt19937 rng(30);
   double worst = 0;
@@ -260,6 +275,19 @@ TEST(FunctionsTest, EdgeInputsOneArgument) {
         {kNaN, kNaN},
         {snanLike, kNaN},
         {0x1p127f, 127.0f}}},
+      {"log2Float",
+       [](float x) { return log2Float(x); },
+       {{1.0f, 0.0f},
+        {0.5f, -1.0f},
+        {kMinSub, -149.0f},
+        {0.0f, -kInf},
+        {-0.0f, -kInf},
+        {-kMinSub, kNaN},
+        {kInf, kInf},
+        {-kInf, kNaN},
+        {kNaN, kNaN},
+        {snanLike, kNaN},
+        {kMax, 128.0f}}},
       {"log",
        [](float x) { return log(x); },
        {{1.0f, 0.0f},
@@ -459,6 +487,7 @@ TEST(FunctionsTest, BitIdenticalAcrossLaneWidths) {
     expectAllWidthsMatch("exp2", TESSERA_UNARY(exp2), v, v);
     expectAllWidthsMatch("exp", TESSERA_UNARY(exp), v, v);
     expectAllWidthsMatch("log2", TESSERA_UNARY(log2), v, v);
+    expectAllWidthsMatch("log2Float", TESSERA_UNARY(log2Float), v, v);
     expectAllWidthsMatch("log", TESSERA_UNARY(log), v, v);
     expectAllWidthsMatch("sin", TESSERA_UNARY(sin), v, v);
     expectAllWidthsMatch("cos", TESSERA_UNARY(cos), v, v);
