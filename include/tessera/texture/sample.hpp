@@ -19,8 +19,9 @@
 // Level of detail, OpenGL 4.6 section 8.14.1: with (u, v, w) = (s, t, r) * the level-0 size,
 //   rho = max(sqrt(du/dx^2 + dv/dx^2 + dw/dx^2), sqrt(du/dy^2 + dv/dy^2 + dw/dy^2))  (max of lengths;
 //   1D: max(|du/dx|, |du/dy|); w only for 3D), lambda = log2(rho) + clamp(lodBias, -16, 16), clamped
-//   to [minLod, maxLod]; log2 is tessera::log2Float (deterministic, float accuracy); without anisotropy, log2(rho) is computed as
-//   log2(rho^2) / 2 (no square root; the last bits differ). Magnification when lambda <= c, with
+//   to [minLod, maxLod]; log2 is tessera::log2Float (deterministic, to float accuracy); without
+//   anisotropy, log2(rho) is computed as log2(rho^2) / 2 (no square root; the last bits differ).
+//   Magnification when lambda <= c, with
 //   c = 0.5 when magFilter is Linear and minFilter is Nearest with mipmaps (section 8.16), else 0; then
 //   level 0 with magFilter. Minification with minFilter, at the level(s) of section 8.14.3: mipFilter
 //   None: level 0; Nearest: ceil(lambda + 0.5) - 1 clamped to [0, q]; Linear: floor(lambda) and the
@@ -695,8 +696,7 @@ template <class F>
   if (maxProbes < 2 || dims == 1) {
     // log2(rho) as log2(rho^2) / 2: no square root on the level of detail's path (it differs from
     // log2(sqrt(rho^2)) only in the last bits, by the square root's rounding).
-    const F lambda =
-        dims == 1 ? log2Float(simd::max(px2, py2)) : F(0.5f) * log2Float(simd::max(px2, py2));
+    const F lambda = dims == 1 ? log2Float(simd::max(px2, py2)) : F(0.5f) * log2Float(simd::max(px2, py2));
     return sampleAtLambda(tex, smp, dims, p, layer, finalLambda(smp, lambda), ref);
   }
   const F px = simd::sqrt(px2), py = simd::sqrt(py2);
