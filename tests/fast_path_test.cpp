@@ -58,6 +58,7 @@ struct Frame {
   uint64_t blocksRasterized = 0;
   uint64_t tilesTouched = 0;
   uint64_t tilesInTileMemory = 0;
+  uint64_t culledFace = 0, clipped = 0, rasterized = 0;
 };
 
 void expectSame(const Frame& reference, const Frame& f, const std::string& what) {
@@ -114,6 +115,11 @@ struct SceneOptions {
   // The blend factors and ops (nothing: SrcAlpha, OneMinusSrcAlpha for colour, One,
   // OneMinusSrcAlpha for alpha, Add); enable and writeMask come from the fields above.
   std::optional<BlendTargetState> blendState;
+  CullMode cull = CullMode::None;
+  FrontFace frontFace = FrontFace::CounterClockwise;
+  // Clip w from 0.3 to 3, and every seventh triangle with a vertex behind
+  // the eye (w < 0), which the near plane clips.
+  bool perspective = false;
 };
 
 // Random overlapping triangles, some huge, drawn over a cleared target.
@@ -131,8 +137,10 @@ Frame renderRandom(const SceneOptions& o, const Config& c) {
     for (int k = 0; k < 3; ++k) {
       // A third of the triangles have constant depth (as W1's quads).
       const float vz = i % 3 == 0 ? z : depth(rng);
-      vertices.push_back({{big ? wide(rng) : pos(rng), big ? wide(rng) : pos(rng), vz, 1.0f},
-                          {unit(rng), unit(rng), unit(rng), unit(rng)}});
+      const float w = !o.perspective ? 1.0f : (i % 7 == 0 && k == 0) ? -0.5f : 0.3f + 2.7f * unit(rng);
+      vertices.push_back(
+          {{(big ? wide(rng) : pos(rng)) * w, (big ? wide(rng) : pos(rng)) * w, vz * std::abs(w), w},
+           {unit(rng), unit(rng), unit(rng), unit(rng)}});
     }
   }
   constexpr int kUnusedVertices = 7;
@@ -173,6 +181,8 @@ Frame renderRandom(const SceneOptions& o, const Config& c) {
   state.depth.testEnable = true;
   state.depth.writeEnable = o.depthWrite;
   state.depth.compare = o.compare;
+  state.raster.cullMode = o.cull;
+  state.raster.frontFace = o.frontFace;
   if (o.stencil) {
     state.stencil.enable = true;
     state.stencil.front.passOp = state.stencil.back.passOp = StencilOp::IncrementWrap;
@@ -234,6 +244,9 @@ Frame renderRandom(const SceneOptions& o, const Config& c) {
   f.blocksRejected = renderer.stats().blocksRejectedHiZ;
   f.tilesTouched = renderer.stats().tilesTouched;
   f.tilesInTileMemory = renderer.stats().tilesInTileMemory;
+  f.culledFace = renderer.stats().primitivesCulledFace;
+  f.clipped = renderer.stats().primitivesClipped;
+  f.rasterized = renderer.stats().primitivesRasterized;
   return f;
 }
 
@@ -243,6 +256,38 @@ void expectAllConfigsMatch(const SceneOptions& o) {
 }
 
 TEST(FastPath, BlendedDepthTestedTrianglesMatchTheReference) { expectAllConfigsMatch({}); }
+
+// The fast path culls its triangles 16 at a time before setup, and sends
+// those that need clipping the scalar way: every cull mode and winding, with
+// perspective, near-plane clipping and indexed draws.
+TEST(FastPath, CulledAndClippedTrianglesMatchTheReference) {
+  const std::pair<CullMode, FrontFace> modes[] = {{CullMode::None, FrontFace::CounterClockwise},
+                                                  {CullMode::Back, FrontFace::CounterClockwise},
+                                                  {CullMode::Back, FrontFace::Clockwise},
+                                                  {CullMode::Front, FrontFace::CounterClockwise},
+                                                  {CullMode::FrontAndBack, FrontFace::Clockwise}};
+  for (const auto& [cull, front] : modes) {
+    SCOPED_TRACE("cull " + std::to_string(int(cull)) + ", front face " + std::to_string(int(front)));
+    SceneOptions o;
+    o.cull = cull;
+    o.frontFace = front;
+    o.perspective = true;
+    o.indexType = IndexType::UInt16;
+    const Frame reference = renderRandom(o, {RenderPath::Reference, 4, 1});
+    EXPECT_GT(reference.clipped, 0u);
+    if (cull == CullMode::None) {
+      EXPECT_EQ(reference.culledFace, 0u);
+    } else {
+      EXPECT_GT(reference.culledFace, 0u);
+    }
+    if (cull == CullMode::FrontAndBack) {
+      EXPECT_EQ(reference.rasterized, 0u);
+    } else {
+      EXPECT_GT(reference.rasterized, 100u);
+    }
+    for (const Config& c : kConfigs) expectSame(reference, renderRandom(o, c), c.name());
+  }
+}
 
 // The fast path's own index reading (marking the vertices to shade ahead,
 // assembling a triangle list in parallel) for every index type, with a base

@@ -497,9 +497,12 @@ class DrawContext {
     }
   }
 
-  void rasterTriangle(const float* const v[3], uint32_t primitiveId, const float* flat, TriangleSink& sink) {
+  // `snapped`: the front of setup has run already (cullGroup) and kept the
+  // triangle.
+  void rasterTriangle(const float* const v[3], uint32_t primitiveId, const float* flat, TriangleSink& sink,
+                      const setup::SnappedTriangle* snapped = nullptr) {
     // Only a degenerate cut can leave w <= 0 after clipping; nothing to draw.
-    if (!(v[0][3] > 0.0f && v[1][3] > 0.0f && v[2][3] > 0.0f)) {
+    if (!snapped && !(v[0][3] > 0.0f && v[1][3] > 0.0f && v[2][3] > 0.0f)) {
       ++sink.stats.primitivesCulledArea;
       return;
     }
@@ -516,7 +519,10 @@ class DrawContext {
       b = &scratch_.batch[batchSize_];
     }
     setup::TriangleSetup& t = b ? b->setup : local;
-    switch (setup::setupTriangle(setup_, v, t)) {
+    const setup::SetupResult result =
+        snapped ? (setup::completeSetup(setup_, v, *snapped, t), setup::SetupResult::Ok)
+                : setup::setupTriangle(setup_, v, t);
+    switch (result) {
       case setup::SetupResult::CulledFace: ++sink.stats.primitivesCulledFace; return;
       case setup::SetupResult::CulledArea: ++sink.stats.primitivesCulledArea; return;
       case setup::SetupResult::Ok: break;
@@ -608,15 +614,21 @@ class DrawContext {
       for (size_t i = part * per; i < end;) {
         int count = 0;
         for (; i < end && count < kCullLanes; ++i) count += source(i, group[count], stats) ? 1 : 0;
-        const uint32_t culled = cullGroup(group, count, stats);
+        const CulledGroup c = cullGroup(group, count, stats);
         for (int g = 0; g < count; ++g) {
-          if ((culled >> g) & 1u) continue;
+          if ((c.culled >> g) & 1u) continue;
           const PendingTriangle& p = group[g];
           const size_t slot[3] = {p.slot[0], p.slot[1], p.slot[2]};
           const float* v[3];
           for (int k = 0; k < 3; ++k) v[k] = scratch_.shaded.data() + slot[k] * stride;
           const float* flat = scratch_.shaded.data() + size_t(p.provoking) * stride + layout_.varyingOffset();
-          drawTriangle(v, slot, p.primitiveId, flat, sink);
+          if ((c.kept >> g) & 1u) {
+            // Neither rejected nor clipped (drawTriangle's tests), and set up halfway.
+            const setup::SnappedTriangle snapped = setup::snappedLane(c.snapped, g);
+            rasterTriangle(v, p.primitiveId, flat, sink, &snapped);
+          } else {
+            drawTriangle(v, slot, p.primitiveId, flat, sink);
+          }
         }
       }
     };
@@ -636,11 +648,17 @@ class DrawContext {
   }
 
   // The front of setup (setup/triangle_cull.hpp) for up to kCullLanes
-  // triangles at once: returns the lanes of those it culls, counted as
-  // setupTriangle's results would be. Triangles that drawTriangle would
+  // triangles at once: the lanes of those it culls, counted as
+  // setupTriangle's results would be, and of those it keeps. Triangles that drawTriangle would
   // reject or clip, or whose w is not positive, are left to it.
   static constexpr int kCullLanes = 16;
-  uint32_t cullGroup(const PendingTriangle* group, int count, PipelineStats& stats) const {
+  struct CulledGroup {
+    uint32_t culled = 0;  // lanes culled (and counted)
+    uint32_t kept = 0;    // lanes the front of setup kept: `snapped` holds them
+    setup::SnappedTriangles<kCullLanes> snapped;
+  };
+  CulledGroup cullGroup(const PendingTriangle* group, int count, PipelineStats& stats) const {
+    CulledGroup out;
     const uint32_t* codes = scratch_.codes.data();
     const size_t stride = size_t(layout_.floatCount);
     alignas(64) float clip[3][4][kCullLanes];
@@ -657,7 +675,7 @@ class DrawContext {
       }
       if (positive) eligible |= 1u << g;
     }
-    if (!eligible) return 0;
+    if (!eligible) return out;
     // Lanes without a triangle compute the first one's again.
     using F = Float<kCullLanes>;
     using I = simd::Int<kCullLanes>;
@@ -670,12 +688,15 @@ class DrawContext {
       F* const out[4] = {&lanes.x[k], &lanes.y[k], &lanes.z[k], &lanes.w[k]};
       for (int c = 0; c < 4; ++c) *out[c] = simd::select(live, F::load(clip[k][c]), F(clip[k][c][first]));
     }
-    const I result = setup::snapTriangles(setup_, lanes).result;
+    out.snapped = setup::snapTriangles(setup_, lanes);
+    const I result = out.snapped.result;
     const uint32_t face = simd::bits(result == I(int32_t(setup::SetupResult::CulledFace))) & eligible;
     const uint32_t area = simd::bits(result == I(int32_t(setup::SetupResult::CulledArea))) & eligible;
     stats.primitivesCulledFace += uint64_t(std::popcount(face));
     stats.primitivesCulledArea += uint64_t(std::popcount(area));
-    return face | area;
+    out.culled = face | area;
+    out.kept = eligible & ~out.culled;
+    return out;
   }
 
   // Renders the batched triangles: binned into screen tiles in submission

@@ -91,4 +91,17 @@ template <int N>
   return s;
 }
 
+// Lane g of s.
+template <int N> SnappedTriangle snappedLane(const SnappedTriangles<N>& s, int g) {
+  SnappedTriangle t;
+  for (int i = 0; i < 3; ++i) {
+    t.x[i] = s.x[i][g], t.y[i] = s.y[i][g];
+    t.z[i] = s.z[i][g], t.invW[i] = s.invW[i][g];
+  }
+  t.counterClockwise = s.counterClockwise[g];
+  t.frontFacing = s.frontFacing[g];
+  t.bounds = {s.x0[g], s.y0[g], s.x1[g], s.y1[g]};
+  return t;
+}
+
 }  // namespace tessera::setup

@@ -47,12 +47,18 @@ SetupResult setupTriangle(const TriangleSetupContext& ctx, const float* const v[
   const SnappedTriangles<1> s = snapTriangles(ctx, clip);
   const auto result = SetupResult(s.result[0]);
   if (result != SetupResult::Ok) return result;
+  completeSetup(ctx, v, snappedLane(s, 0), t);
+  return SetupResult::Ok;
+}
+
+void completeSetup(const TriangleSetupContext& ctx, const float* const v[3], const SnappedTriangle& s,
+                   TriangleSetup& t) {
   int64_t x[3], y[3];
-  for (int i = 0; i < 3; ++i) x[i] = s.x[i][0], y[i] = s.y[i][0];
+  for (int i = 0; i < 3; ++i) x[i] = s.x[i], y[i] = s.y[i];
   const int64_t area2 = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
-  const bool counterClockwise = s.counterClockwise[0];
-  t.frontFacing = s.frontFacing[0];
-  t.bounds = {s.x0[0], s.y0[0], s.x1[0], s.y1[0]};
+  const bool counterClockwise = s.counterClockwise;
+  t.frontFacing = s.frontFacing;
+  t.bounds = s.bounds;
 
   // Reorder to area2 > 0 by swapping vertices 1 and 2.
   const int order[3] = {0, counterClockwise ? 2 : 1, counterClockwise ? 1 : 2};
@@ -60,8 +66,8 @@ SetupResult setupTriangle(const TriangleSetupContext& ctx, const float* const v[
     const int o = order[i];
     t.x[i] = x[o];
     t.y[i] = y[o];
-    t.z[i] = s.z[o][0];
-    t.invW[i] = s.invW[o][0];
+    t.z[i] = s.z[o];
+    t.invW[i] = s.invW[o];
     const float* src = v[o] + 4;
     for (int k = 0; k < ctx.varyingCount; ++k) t.varyings[size_t(k)][i] = src[k];
   }
@@ -74,7 +80,6 @@ SetupResult setupTriangle(const TriangleSetupContext& ctx, const float* const v[
   }
 
   t.depthBias = polygonOffset(ctx, t);
-  return SetupResult::Ok;
 }
 
 }  // namespace tessera::setup

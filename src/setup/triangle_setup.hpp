@@ -104,6 +104,18 @@ enum class SetupResult { Ok, CulledFace, CulledArea };
 // layout (clip position, then varyings), after clipping.
 SetupResult setupTriangle(const TriangleSetupContext& ctx, const float* const v[3], TriangleSetup& out);
 
+// One lane of the front of setup (setup/triangle_cull.hpp) for a triangle it
+// did not cull.
+struct SnappedTriangle {
+  int32_t x[3], y[3];  // fixed point, vertices in their given order
+  float z[3], invW[3];
+  bool counterClockwise, frontFacing;
+  PixelRect bounds;
+};
+// The rest of setupTriangle for such a triangle: the same TriangleSetup.
+void completeSetup(const TriangleSetupContext& ctx, const float* const v[3], const SnappedTriangle& s,
+                   TriangleSetup& out);
+
 // Fixed-point coordinate for an image-space float coordinate (round to nearest even).
 int64_t toFixed(float v);
 
