@@ -181,9 +181,10 @@ TEST_P(ClippingTest, TriangleCrossingSeveralPlanesAtOnceCoversTheAnalyticRegion)
     const double grad = std::sqrt(0.3 * 0.3 + 0.5 * 0.5) / (0.5 * kSize);
     return std::min({triangleMargin(image[0], image[1], image[2], p), (z - zNear) / grad, (1 - z) / grad});
   };
-  const int n = expectCoverage(test::redMask(t.color), margin, 1e-3, "several planes");
+  const auto mask = test::redMask(t.color);
+  const int n = expectCoverage(mask, margin, 1e-3, "several planes");
   int covered = 0;
-  for (uint8_t m : test::redMask(t.color)) covered += m;
+  for (uint8_t m : mask) covered += m;
   EXPECT_GT(covered, kSize * kSize / 4);      // the near plane cuts through the middle: part covered,
   EXPECT_LT(covered, n - kSize * kSize / 4);  // part not
   EXPECT_GT(n, kSize * kSize - 2 * kSize);

@@ -101,7 +101,7 @@ template <int N> simd::detail::VectorOf<int64_t, N> laneBit(int b) {
 // none); left uninitialised until then rather than held in a std::optional,
 // which would zero its hundreds of bytes on every call.
 template <int N> struct SpanOffsets {
-  simd::detail::VectorOf<int64_t, N> edge[3];
+  simd::detail::VectorOf<int64_t, N> edge[3]{};  // zeroed: GCC -O3 cannot see that get() sets them first
   bool ready = false;
   const SpanOffsets& get(const int64_t stepX[3], const int64_t stepY[3]) {
     if (!ready) {
