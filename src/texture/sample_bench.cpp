@@ -33,7 +33,8 @@ void BM_SampleTrilinear16(benchmark::State& state) {
   const float step = scale / 1024.0f;  // one pixel in texture coordinates
   // Lane 4q + i: quad q's pixel (i & 1, i >> 1).
   F laneX, laneY;
-  for (int l = 0; l < kLanes; ++l) laneX.set(l, float(2 * (l / 4) + (l & 1))), laneY.set(l, float((l >> 1) & 1));
+  for (int l = 0; l < kLanes; ++l)
+    laneX.set(l, float(2 * (l / 4) + (l & 1))), laneY.set(l, float((l >> 1) & 1));
   std::vector<Vec2<float>> origins(kSpans);
   for (int k = 0; k < kSpans; ++k) {
     // 240 spans (1920 pixels) to a row of them, as in a 1080p frame.
