@@ -474,14 +474,28 @@ class DrawContext {
 
   // Trivial reject, clipping and setup of one triangle. Reads only shared
   // draw state and writes only `sink`, so parts of a draw can run in parallel.
+  // From the vertices' clip codes: whether the frustum rejects the triangle
+  // (all three outside one plane), and the planes it must be clipped against.
+  template <class Slot> bool rejectedByFrustum(const Slot slot[3]) const {
+    const uint32_t* c = scratch_.codes.data();
+    return (c[slot[0] * 2] & c[slot[1] * 2] & c[slot[2] * 2]) != 0;
+  }
+  template <class Slot> uint32_t planesToClip(const Slot slot[3]) const {
+    const uint32_t* c = scratch_.codes.data();
+    return c[slot[0] * 2 + 1] | c[slot[1] * 2 + 1] | c[slot[2] * 2 + 1];
+  }
+  // Only a degenerate cut can leave w <= 0 after clipping: nothing to draw.
+  static bool positiveW(const float* const v[3]) {
+    return v[0][3] > 0.0f && v[1][3] > 0.0f && v[2][3] > 0.0f;
+  }
+
   void drawTriangle(const float* const v[3], const size_t slot[3], uint32_t primitiveId, const float* flat,
                     TriangleSink& sink) {
-    const uint32_t* c = scratch_.codes.data();
-    if (c[slot[0] * 2] & c[slot[1] * 2] & c[slot[2] * 2]) {
+    if (rejectedByFrustum(slot)) {
       ++sink.stats.primitivesRejected;
       return;
     }
-    const uint32_t clip = c[slot[0] * 2 + 1] | c[slot[1] * 2 + 1] | c[slot[2] * 2 + 1];
+    const uint32_t clip = planesToClip(slot);
     if (!clip) {
       rasterTriangle(v, primitiveId, flat, sink);
       return;
@@ -501,8 +515,7 @@ class DrawContext {
   // triangle.
   void rasterTriangle(const float* const v[3], uint32_t primitiveId, const float* flat, TriangleSink& sink,
                       const setup::SnappedTriangle* snapped = nullptr) {
-    // Only a degenerate cut can leave w <= 0 after clipping; nothing to draw.
-    if (!snapped && !(v[0][3] > 0.0f && v[1][3] > 0.0f && v[2][3] > 0.0f)) {
+    if (!snapped && !positiveW(v)) {
       ++sink.stats.primitivesCulledArea;
       return;
     }
@@ -659,29 +672,24 @@ class DrawContext {
   };
   CulledGroup cullGroup(const PendingTriangle* group, int count, PipelineStats& stats) const {
     CulledGroup out;
-    const uint32_t* codes = scratch_.codes.data();
     const size_t stride = size_t(layout_.floatCount);
     alignas(64) float clip[3][4][kCullLanes];
     uint32_t eligible = 0;
     for (int g = 0; g < count; ++g) {
       const uint32_t* slot = group[g].slot;
-      if (codes[slot[0] * 2] & codes[slot[1] * 2] & codes[slot[2] * 2]) continue;
-      if (codes[slot[0] * 2 + 1] | codes[slot[1] * 2 + 1] | codes[slot[2] * 2 + 1]) continue;
-      bool positive = true;
+      if (rejectedByFrustum(slot) || planesToClip(slot)) continue;
+      const float* v[3];
       for (int k = 0; k < 3; ++k) {
-        const float* v = scratch_.shaded.data() + size_t(slot[k]) * stride;
-        for (int c = 0; c < 4; ++c) clip[k][c][g] = v[c];
-        positive = positive && v[3] > 0.0f;
+        v[k] = scratch_.shaded.data() + size_t(slot[k]) * stride;
+        for (int c = 0; c < 4; ++c) clip[k][c][g] = v[k][c];
       }
-      if (positive) eligible |= 1u << g;
+      if (positiveW(v)) eligible |= 1u << g;
     }
     if (!eligible) return out;
     // Lanes without a triangle compute the first one's again.
     using F = Float<kCullLanes>;
     using I = simd::Int<kCullLanes>;
-    I laneBit;
-    for (int g = 0; g < kCullLanes; ++g) laneBit.set(g, int32_t(1u << g));
-    const simd::Mask<kCullLanes> live = !((laneBit & I(int32_t(eligible))) == I(0));
+    const auto live = simd::Mask<kCullLanes>::fromBits(eligible);
     const int first = std::countr_zero(eligible);
     setup::ClipTriangles<kCullLanes> lanes;
     for (int k = 0; k < 3; ++k) {
