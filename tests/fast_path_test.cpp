@@ -5,6 +5,7 @@
 // thread count, on scenes that reach every branch: spans and quad-at-a-time
 // fallbacks (stencil, odd target edges, float targets), discard, depth
 // writes, every depth compare, colour write masks and the W1-W4 workloads.
+#include <array>
 #include <optional>
 #include <random>
 #include <span>
@@ -516,6 +517,96 @@ TEST(FastPath, W1RejectsTheHiddenQuadsByBlocks) {
     ASSERT_EQ(f.blocksRasterized % 16, 0u);
     EXPECT_EQ(f.blocksRejected, f.blocksRasterized / 16 * 15) << threads << " threads";
   }
+}
+
+// Large triangles behind a near, full-target occluder fail against each
+// tile's depth bounds as a whole, so their covered blocks and fragments are
+// counted without the block loop (countCoverage). The counts must be those
+// the block loop finds when the same triangles are drawn alone and shaded:
+// every covered block rasterized and rejected, every covered fragment a
+// depth failure. The triangles are large and random, many of them slivers,
+// so that their edges cross the tiles' blocks at every angle and their
+// bounding boxes cut blocks on all four sides.
+PipelineStats renderBehindOccluder(bool occluder, bool triangles, RenderPath path) {
+  struct Vertex {
+    Vec4f position, color;
+  };
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> pos(-1.6f, 1.6f), depth(0.1f, 0.9f), unit(0.0f, 1.0f);
+  std::vector<Vertex> vertices;
+  if (occluder) {
+    for (const auto& c : {std::array{-1.0f, -1.0f},
+                          {1.0f, -1.0f},
+                          {1.0f, 1.0f},
+                          {-1.0f, -1.0f},
+                          {1.0f, 1.0f},
+                          {-1.0f, 1.0f}}) {
+      vertices.push_back({{c[0], c[1], -0.5f, 1.0f}, {1.0f, 0.0f, 0.0f, 1.0f}});
+    }
+  }
+  for (int i = 0; i < (triangles ? 80 : 0); ++i) {
+    Vec4f p[3];
+    for (Vec4f& v : p) v = {pos(rng), pos(rng), depth(rng), 1.0f};
+    if (i % 4 == 1) {
+      // Vertices at pixel centres (some at a tile's edge), so that edges pass
+      // exactly through pixel centres and the top-left rule decides them.
+      std::uniform_int_distribution<int> px(-20, 270), py(-20, 210);
+      for (Vec4f& v : p) {
+        const int x = i % 8 == 1 ? 64 * (px(rng) / 64) : px(rng);
+        v.x = (float(x) + 0.5f) * 2.0f / 250.0f - 1.0f;
+        v.y = (float(py(rng)) + 0.5f) * 2.0f / 190.0f - 1.0f;
+      }
+    } else if (i % 3 == 0) {
+      // A sliver: the third vertex just off the line through the first two.
+      const float t = unit(rng), off = 0.002f + 0.02f * unit(rng);
+      p[2] = {p[0].x + t * (p[1].x - p[0].x) + off, p[0].y + t * (p[1].y - p[0].y) - off, p[2].z, 1.0f};
+    }
+    for (const Vec4f& v : p) vertices.push_back({v, {unit(rng), unit(rng), unit(rng), 1.0f}});
+  }
+  const Buffer buffer = Buffer::from(vertices);
+  VertexInputs inputs;
+  inputs.bindings = {VertexBinding{sizeof(Vertex)}};
+  inputs.buffers = {&buffer};
+  inputs.attributes = {{0, 0, VertexFormat::Float4, 0}, {1, 0, VertexFormat::Float4, 16}};
+  ColorTarget color(250, 190, ColorFormat::RGBA8_UNorm);  // 4 x 3 tiles, the last ones cut
+  DepthStencilTarget ds(250, 190, DepthFormat::D32_Float);
+  color.clear({0.0f, 0.0f, 0.0f, 1.0f});
+  ds.clear(1.0f, 0);
+  PipelineState state;
+  state.depth.testEnable = true;
+  state.depth.writeEnable = true;
+  state.depth.compare = CompareOp::Less;
+  state.raster.cullMode = CullMode::None;
+  Renderer renderer(1);
+  renderer.setPath(path);
+  renderer.setLaneWidth(path == RenderPath::Fast ? 16 : 4);
+  ColorVs vs;
+  ColorFs fs;
+  const ShaderSet shaders = bindShaders(vs, fs);
+  const Framebuffer fb{{&color}, &ds};
+  DrawArgs args;
+  if (occluder && triangles) {
+    // Its own draw, so that the tile bounds the other triangles meet are its depth everywhere.
+    args.count = 6;
+    renderer.draw(fb, state, inputs, shaders, args);
+    args.first = 6;
+  }
+  args.count = uint32_t(vertices.size()) - args.first;
+  renderer.draw(fb, state, inputs, shaders, args);
+  return renderer.stats();
+}
+
+TEST(FastPath, TrianglesHiddenFromWholeTilesAreCountedAsTheirBlocksWouldBe) {
+  const PipelineStats hidden = renderBehindOccluder(true, true, RenderPath::Fast);
+  const PipelineStats alone = renderBehindOccluder(false, true, RenderPath::Fast);
+  const PipelineStats occluderOnly = renderBehindOccluder(true, false, RenderPath::Fast);
+  const uint64_t covered = alone.depthFailed + alone.fragmentsPassed;
+  ASSERT_GT(alone.blocksRasterized, 1000u);
+  EXPECT_EQ(hidden.blocksRasterized, occluderOnly.blocksRasterized + alone.blocksRasterized);
+  EXPECT_EQ(hidden.blocksRejectedHiZ, alone.blocksRasterized);
+  EXPECT_EQ(hidden.depthFailed, covered);
+  EXPECT_EQ(hidden.fragmentsPassed, uint64_t(250 * 190));
+  EXPECT_EQ(sharedStats(hidden), sharedStats(renderBehindOccluder(true, true, RenderPath::Reference)));
 }
 
 // Auto renders in tile memory where a tile's targets wait for their clear

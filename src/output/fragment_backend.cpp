@@ -146,10 +146,6 @@ void FragmentBackend::resolveSpanTargets() {
   }
 }
 
-uint32_t FragmentBackend::depthWord(float z) const {
-  return fb_.depthStencil->encodeDepth(std::clamp(z, minDepth_, maxDepth_));
-}
-
 bool FragmentBackend::testDepthStencil(int x, int y, float z, bool frontFacing, int sample) {
   if (!depthStencilActive_) return true;
   DepthStencilTarget& ds = *fb_.depthStencil;
@@ -428,14 +424,20 @@ template <int N>
 void FragmentBackend::writeSpanColors(int qx, int qy, uint32_t live, const FragmentOutput<Float<N>>& out) {
   using F = Float<N>;
   using L = span::Lanes<N>;
+  constexpr uint32_t kAllLanes = (1u << N) - 1u;
   const typename L::Words lanes = L::laneWords(live);
   for (int t = 0; t < spanTargetCount_; ++t) {
     const SpanTarget& target = spanTargets_[t];
     const PixelWindow& pixels = colorWindow_[target.output];
     uint32_t* const row0 = pixels.at(qx, qy);
     uint32_t* const row1 = row0 + pixels.pitch;
-    const typename L::Words old = L::gather(row0, row1);
     Vec4<F> color = out.colors[size_t(target.output)];
+    if (target.blend == SpanTarget::Blend::Off && live == kAllLanes && target.writeBytes == ~0u) {
+      // Every byte of the span is overwritten: the stored words are not needed.
+      L::scatter(row0, row1, span::pack<N>(color));
+      continue;
+    }
+    const typename L::Words old = L::gather(row0, row1);
     if (target.blend != SpanTarget::Blend::Off) {
       BlendSources<F> s;
       s.src = span::clamp01(color);

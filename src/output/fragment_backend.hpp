@@ -11,6 +11,7 @@
 // SIMD lanes, with the same operations per lane, so the same bits.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
 #include <tessera/pipeline/resources.hpp>
@@ -66,7 +67,9 @@ class alignas(64) FragmentBackend {
   bool hierarchicalZ() const { return hierarchicalZ_; }
   CompareOp depthCompare() const { return state_.depth.compare; }
   // The stored word for window depth z after the clamp to the depth range.
-  uint32_t depthWord(float z) const;
+  uint32_t depthWord(float z) const {
+    return fb_.depthStencil->encodeDepth(std::clamp(z, minDepth_, maxDepth_));
+  }
   // Counts fragments that hierarchical Z rejected as depth failures.
   void rejectFragments(uint32_t count) { stats_.depthFailed += count; }
   // While set, every depth word written is added to `w` (the spans' words

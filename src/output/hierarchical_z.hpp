@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <cstring>
 
@@ -153,13 +154,15 @@ class TileDepthBounds {
   // Bounds over the whole tile (the level above the blocks).
   DepthBounds tile() {
     if (!tileKnown_) {
-      tile_ = {~0u, 0};
-      for (int by = 0; by < kTileBlocks; ++by) {
-        for (int bx = 0; bx < kTileBlocks; ++bx) {
-          const DepthBounds b = get(bx, by);
-          tile_ = {std::min(tile_.lo, b.lo), std::max(tile_.hi, b.hi)};
-        }
+      for (uint64_t unknown = ~known_; unknown; unknown &= unknown - 1) {
+        const int i = std::countr_zero(unknown);
+        get(i % kTileBlocks, i / kTileBlocks);
       }
+      // Every block known: a branch-free pass, which the compiler vectorises
+      // (the bounds are recomputed after each write to the tile).
+      uint32_t lo = ~0u, hi = 0;
+      for (const DepthBounds& b : bounds_) lo = std::min(lo, b.lo), hi = std::max(hi, b.hi);
+      tile_ = {lo, hi};
       tileKnown_ = true;
     }
     return tile_;

@@ -67,17 +67,27 @@ struct EdgeRow {
   }
 };
 
-// Bit k set where pixel k of the row has E > bound for all three edges.
-uint32_t rowCoverage(const EdgeRow e[3], const int64_t bound[3]) {
-  const Int64x4 left = (e[0].left > bound[0]) & (e[1].left > bound[1]) & (e[2].left > bound[2]);
-  const Int64x4 right = (e[0].right > bound[0]) & (e[1].right > bound[1]) & (e[2].right > bound[2]);
-#if defined(__AVX__)
+// Bit k set where lane k (a pixel of a block row, or a block of a row of
+// blocks) has E > bound, for one edge.
+uint32_t edgeBits(const EdgeRow& e, int64_t bound) {
+#if defined(__AVX512VL__)
+  const __m256i b = _mm256_set1_epi64x(bound);
+  return uint32_t(_mm256_cmpgt_epi64_mask(__m256i(e.left), b)) |
+         uint32_t(_mm256_cmpgt_epi64_mask(__m256i(e.right), b)) << 4;
+#elif defined(__AVX__)
+  const Int64x4 left = e.left > bound, right = e.right > bound;
   return uint32_t(_mm256_movemask_pd(__m256d(left))) | uint32_t(_mm256_movemask_pd(__m256d(right))) << 4;
 #else
   uint32_t bits = 0;
-  for (int k = 0; k < 4; ++k) bits |= uint32_t(left[k] & 1) << k | uint32_t(right[k] & 1) << (k + 4);
+  for (int k = 0; k < 4; ++k)
+    bits |= uint32_t(e.left[k] > bound) << k | uint32_t(e.right[k] > bound) << (k + 4);
   return bits;
 #endif
+}
+
+// Bit k set where pixel k of the row has E > bound for all three edges.
+uint32_t rowCoverage(const EdgeRow e[3], const int64_t bound[3]) {
+  return edgeBits(e[0], bound[0]) & edgeBits(e[1], bound[1]) & edgeBits(e[2], bound[2]);
 }
 
 // kLaneBit[b][k]: all ones where bit b of lane number k is set. Offsets s * k
@@ -132,6 +142,82 @@ template <int N> uint32_t spanCoverage(uint64_t mask, int shift) {
   return c;
 }
 
+// The blocks and pixels of r that a triangle covers, counted as the block
+// loop of rasterizeTriangleBlocks counts them (a block where it covers a
+// pixel of r), for a triangle that fails the depth test everywhere in the
+// tile: its blocks need no shading, only their count. Blocks are judged a
+// row of up to eight at a time, one int64 lane each, by each edge's least and
+// greatest value over a whole block's 64 pixel centres: outside an edge,
+// inside it, or crossed by it. A block is then tested pixel by pixel against
+// the edges that cross it alone (W1's hidden quads: the one diagonal edge in
+// the tiles it crosses), with the block loop's exact values.
+struct Coverage {
+  uint32_t blocks = 0, pixels = 0;
+};
+[[gnu::noinline]] Coverage countCoverage(const setup::TriangleSetup& t, const setup::PixelRect& r,
+                                         const int64_t stepX[3], const int64_t stepY[3],
+                                         const int64_t coverBound[3], const bool edgeInside[3],
+                                         const EdgeRow rowSteps[3]) {
+  constexpr int64_t kHalf = kSubpixelOne / 2;
+  constexpr int kLanes = 8;  // blocks judged at once: an EdgeRow's lanes
+  const int bx0 = r.x0 & ~(kBlockSize - 1), by0 = r.y0 & ~(kBlockSize - 1);
+  // E at the top-left pixel centre of a row's first block, and lane k's offset
+  // from it (k blocks to the right). A block is inside edge i at all its
+  // pixels where its corner value exceeds insideAbove[i], and outside it at
+  // all of them where the value does not exceed crossedAbove[i]. An edge that
+  // all of r is inside takes no part (bounds at INT64_MIN).
+  int64_t rowCorner[3], insideAbove[3], crossedAbove[3];
+  EdgeRow blockOffsets[3];
+  for (int i = 0; i < 3; ++i) {
+    rowCorner[i] = t.edge(i, int64_t(bx0) * kSubpixelOne + kHalf, int64_t(by0) * kSubpixelOne + kHalf);
+    blockOffsets[i] = {rowSteps[i].left * kBlockSize, rowSteps[i].right * kBlockSize};
+    const int64_t dx = (kBlockSize - 1) * stepX[i], dy = (kBlockSize - 1) * stepY[i];
+    const int64_t least = std::min<int64_t>(dx, 0) + std::min<int64_t>(dy, 0);
+    const int64_t greatest = std::max<int64_t>(dx, 0) + std::max<int64_t>(dy, 0);
+    insideAbove[i] = edgeInside[i] ? INT64_MIN : coverBound[i] - least;
+    crossedAbove[i] = edgeInside[i] ? INT64_MIN : coverBound[i] - greatest;
+  }
+  Coverage c;
+  for (int by = by0; by < r.y1; by += kBlockSize) {
+    const int y0 = std::max(by, r.y0), y1 = std::min(by + kBlockSize, r.y1);
+    // The block bits of r's rows y0..y1 - 1.
+    const uint64_t rows = (~uint64_t(0) >> (kBlockSize * (kBlockSize - (y1 - y0))))
+                          << ((y0 - by) * kBlockSize);
+    for (int cx = bx0; cx < r.x1; cx += kLanes * kBlockSize) {
+      const int lanes = std::min(kLanes, (r.x1 - cx + kBlockSize - 1) / kBlockSize);
+      uint32_t candidates = (1u << lanes) - 1u, insideEdge[3];  // bit k: block k
+      for (int i = 0; i < 3; ++i) {
+        EdgeRow corners = blockOffsets[i];
+        corners += rowCorner[i] + int64_t(cx - bx0) * stepX[i];
+        candidates &= edgeBits(corners, crossedAbove[i]);
+        insideEdge[i] = edgeBits(corners, insideAbove[i]);
+      }
+      for (; candidates; candidates &= candidates - 1) {
+        const int k = std::countr_zero(candidates);
+        const int bx = cx + k * kBlockSize;
+        const int x0 = std::max(bx, r.x0), x1 = std::min(bx + kBlockSize, r.x1);
+        // r's pixels of the block, less those outside an edge that crosses it.
+        uint64_t mask = (((1ull << (x1 - x0)) - 1) << (x0 - bx)) * 0x0101010101010101ull & rows;
+        for (int i = 0; i < 3; ++i) {
+          if ((insideEdge[i] >> k) & 1u) continue;
+          EdgeRow e = rowSteps[i];
+          e += rowCorner[i] + int64_t(bx - bx0) * stepX[i] + int64_t(y0 - by) * stepY[i];
+          uint64_t covered = 0;
+          for (int y = y0; y < y1; ++y) {
+            covered |= uint64_t(edgeBits(e, coverBound[i])) << ((y - by) * kBlockSize);
+            e += stepY[i];
+          }
+          mask &= covered;
+        }
+        c.blocks += mask != 0;
+        c.pixels += uint32_t(std::popcount(mask));
+      }
+    }
+    for (int i = 0; i < 3; ++i) rowCorner[i] += kBlockSize * stepY[i];
+  }
+  return c;
+}
+
 template <int N>
 void shadeSpan(const setup::TriangleInterpolator& interpolate, const SpanOffsets<N>& offsets,
                const int64_t e[3], int qx, int qy, uint32_t coverage, FragmentInput<Float<N>>& in,
@@ -161,14 +247,6 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
     stepX[i] = -(t.y[b] - t.y[a]) * kSubpixelOne;
     stepY[i] = (t.x[b] - t.x[a]) * kSubpixelOne;
     minInside[i] = t.minInside(i);  // covered: E_i >= minInside[i] (the top-left rule)
-  }
-  // Edge values of pixels 0..7 of a block row relative to its first pixel.
-  EdgeRow rowSteps[3];
-  const Int64x4 bit0 = laneBit<4>(0), bit1 = laneBit<4>(1);  // pixel k = 0..3: its bits 0 and 1
-  for (int i = 0; i < 3; ++i) {
-    const Int64x4 s = Int64x4{} + stepX[i];
-    rowSteps[i].left = (s & bit0) + ((s + s) & bit1);
-    rowSteps[i].right = rowSteps[i].left + (s * 4);
   }
   // Covered: E_i >= minInside[i], that is E_i > minInside[i] - 1 (AVX2 has no int64 >=).
   int64_t coverBound[3];
@@ -209,6 +287,23 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
       backend.rejectFragments(uint32_t((r.x1 - r.x0) * (r.y1 - r.y0)));
       return;
     }
+  }
+
+  // Edge values of pixels 0..7 of a block row relative to its first pixel.
+  EdgeRow rowSteps[3];
+  const Int64x4 bit0 = laneBit<4>(0), bit1 = laneBit<4>(1);  // pixel k = 0..3: its bits 0 and 1
+  for (int i = 0; i < 3; ++i) {
+    const Int64x4 s = Int64x4{} + stepX[i];
+    rowSteps[i].left = (s & bit0) + ((s + s) & bit1);
+    rowSteps[i].right = rowSteps[i].left + (s * 4);
+  }
+
+  if (tileRejected) {
+    const Coverage c = countCoverage(t, r, stepX, stepY, coverBound, edgeInside, rowSteps);
+    stats.blocksRasterized += c.blocks;
+    stats.blocksRejectedHiZ += c.blocks;
+    backend.rejectFragments(c.pixels);
+    return;
   }
 
   FragmentInput<FragmentLanes>& in = scratch.in4;
@@ -296,7 +391,10 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
           // At 16 lanes a row with one half empty (most rows of small
           // triangles) runs the other half at 8: the same bits, half the lanes.
           const int shift = (qy - by) * kBlockSize;
-          const uint32_t left = spanCoverage<8>(mask, shift), right = spanCoverage<8>(mask, shift + 4);
+          const bool whole =
+              mask == ~uint64_t(0);  // the common case of a large triangle, without the bit picking
+          const uint32_t left = whole ? 0xffu : spanCoverage<8>(mask, shift);
+          const uint32_t right = whole ? 0xffu : spanCoverage<8>(mask, shift + 4);
           if (laneWidth == 16 && left && right) {
             shadeSpan<16>(withFlat(in16, flat16), offsets16.get(stepX, stepY), spanRow, bx, qy,
                           left | (right << 8), in16, backend);
