@@ -380,6 +380,8 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
       const int qx0 = x0 & ~1, qy0 = y0 & ~1;
       // The block's rows of quads as spans: every pixel of the rows lies in the targets.
       const bool blockSpans = spans && bx + kBlockSize <= backend.width();
+      // A whole block (most of a large triangle's) has whole spans: no bits to pick.
+      const bool whole = mask == ~uint64_t(0);
       int64_t quadRow[3], spanRow[3];
       for (int i = 0; i < 3; ++i) {
         quadRow[i] = edgeAt(i, qx0, qy0);
@@ -391,8 +393,6 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
           // At 16 lanes a row with one half empty (most rows of small
           // triangles) runs the other half at 8: the same bits, half the lanes.
           const int shift = (qy - by) * kBlockSize;
-          const bool whole =
-              mask == ~uint64_t(0);  // the common case of a large triangle, without the bit picking
           const uint32_t left = whole ? 0xffu : spanCoverage<8>(mask, shift);
           const uint32_t right = whole ? 0xffu : spanCoverage<8>(mask, shift + 4);
           if (laneWidth == 16 && left && right) {
