@@ -57,6 +57,10 @@ class alignas(64) FragmentBackend {
   void shadeQuadSamples(int qx, int qy, const uint32_t sampleMasks[4], FragmentInput<FragmentLanes>& in,
                         const float sampleZ[4][kMaxSamples]);
   template <int N> void shadeSpan(int qx, int qy, uint32_t coverage, FragmentInput<Float<N>>& in, Float<N> z);
+  // shadeSpan, always inlined (fragment_backend_spans.hpp): for the loop over a whole block's spans.
+  template <int N>
+  [[gnu::always_inline]] inline void shadeSpanInline(int qx, int qy, uint32_t coverage,
+                                                     FragmentInput<Float<N>>& in, Float<N> z);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -72,12 +76,20 @@ class alignas(64) FragmentBackend {
   }
   // Counts fragments that hierarchical Z rejected as depth failures.
   void rejectFragments(uint32_t count) { stats_.depthFailed += count; }
-  // While set, every depth word written is added to `w` (the spans' words
-  // when it is unset again).
-  void trackDepthWrites(BlockDepthWrites* w) {
-    if (tracked_) tracked_->add(spanWrites_.reduce());
-    tracked_ = w;
+  // From beginDepthWrites to endDepthWrites, every depth word written is
+  // gathered, and the end returns them. Returned by value, in registers: a
+  // struct written field by field and then read back whole would wait on
+  // store forwarding, once per block.
+  void beginDepthWrites() {
+    tracking_ = true;
+    quadWrites_ = BlockDepthWrites();
     spanWrites_ = span::SpanDepthWrites();
+  }
+  BlockDepthWrites endDepthWrites() {
+    tracking_ = false;
+    BlockDepthWrites w = spanWrites_.reduce();
+    w.add(quadWrites_);
+    return w;
   }
   // While set, the spans' depth test passes every lane without reading the
   // buffer: hierarchical Z has shown (acceptsBlock) that the fragments of the
@@ -169,9 +181,10 @@ class alignas(64) FragmentBackend {
   uint32_t tileColorSlots_ = 0;
   int tileX0_ = 0, tileY0_ = 0, tileX1_ = 0, tileY1_ = 0;  // the tile in tile memory (x1 > x0)
   bool tileDepthWritten_ = false;                          // it must be written back
-  bool spanDepthFloat_ = false;  // D32 words: the float's bits after encodeDepth's clamp
-  BlockDepthWrites* tracked_ = nullptr;
-  span::SpanDepthWrites spanWrites_;  // the spans' part of *tracked_
+  bool spanDepthFloat_ = false;       // D32 words: the float's bits after encodeDepth's clamp
+  bool tracking_ = false;             // between beginDepthWrites and endDepthWrites
+  BlockDepthWrites quadWrites_;       // the words written by quads and single pixels
+  span::SpanDepthWrites spanWrites_;  // and by spans
   bool depthAccepted_ = false;
   bool fast_ = false;
   bool spans_ = false;

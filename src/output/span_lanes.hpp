@@ -235,8 +235,18 @@ template <int N> WordsOf<N> toUNorm8(Float<N> c) {
   return WordsOf<N>(__builtin_convertvector(v.v, simd::detail::VectorOf<int32_t, N>));
 }
 
-template <int N> WordsOf<N> pack(const Vec4<Float<N>>& c) {
-  return toUNorm8<N>(c.x) | (toUNorm8<N>(c.y) << 8u) | (toUNorm8<N>(c.z) << 16u) | (toUNorm8<N>(c.w) << 24u);
+// toUNorm8 of a c known to lie in [0, 1 + 2^-22] (not NaN): 255 c + 0.5 then
+// lies in [0.5, 256), where truncation alone gives toUNorm8's byte (its clamp
+// to 255 changes only values that truncate to 255).
+template <int N> WordsOf<N> toUNorm8InRange(Float<N> c) {
+  const Float<N> scaled = c * Float<N>(255.0f) + Float<N>(0.5f);
+  return WordsOf<N>(__builtin_convertvector(scaled.v, simd::detail::VectorOf<int32_t, N>));
 }
+
+template <int N, WordsOf<N> (*convert)(Float<N>) = toUNorm8<N>> WordsOf<N> pack(const Vec4<Float<N>>& c) {
+  return convert(c.x) | (convert(c.y) << 8u) | (convert(c.z) << 16u) | (convert(c.w) << 24u);
+}
+// pack of four channels that each lie in [0, 1 + 2^-22].
+template <int N> WordsOf<N> packInRange(const Vec4<Float<N>>& c) { return pack<N, toUNorm8InRange<N>>(c); }
 
 }  // namespace tessera::output::span

@@ -68,6 +68,31 @@ TEST(SpanLanes, ToUNorm8GivesColorTargetWritesBytesForEveryInputClass) {
   expectBytesOfTheReference<16>(inputs);
 }
 
+// Without its clamp, for the values it is given: [0, 1 + 2^-22] (the "over"
+// blend's results). Every rounding tie's neighbourhood of the test inputs, the
+// floats next to 1, and every 1021st bit pattern below 1.
+TEST(SpanLanes, ToUNorm8InRangeGivesToUNorm8sBytesForItsRange) {
+  std::vector<float> inputs;
+  for (const float x : conversionInputs()) {
+    if (x >= 0.0f && x <= 1.0f + 0x1p-22f) inputs.push_back(x);
+  }
+  for (float x = 1.0f - 0x1p-20f; x <= 1.0f + 0x1p-22f; x = std::nextafter(x, 2.0f)) inputs.push_back(x);
+  for (uint32_t bits = 0; bits < std::bit_cast<uint32_t>(1.0f); bits += 1021)
+    inputs.push_back(std::bit_cast<float>(bits));
+  for (size_t i = 0; i < inputs.size(); i += 16) {
+    Float<16> c;
+    for (int k = 0; k < 16; ++k) c.set(k, inputs[std::min(i + size_t(k), inputs.size() - 1)]);
+    const span::WordsOf<16> fast = span::toUNorm8InRange<16>(c), clamped = span::toUNorm8<16>(c);
+    for (int k = 0; k < 16; ++k) {
+      ASSERT_EQ(fast[k], clamped[k]) << "c = " << c[k] << " (bits 0x" << std::hex
+                                     << std::bit_cast<uint32_t>(c[k]) << ")";
+    }
+  }
+  Vec4<Float<16>> four;
+  four.x = four.y = four.z = four.w = Float<16>(1.0f + 0x1p-22f);
+  EXPECT_EQ(span::packInRange<16>(four)[0], 0xffffffffu);
+}
+
 TEST(SpanLanes, PackPutsEachChannelInItsByteAndChannelReadsItBackAsColorTargetRead) {
   ColorTarget target(16, 16);
   Vec4<Float<16>> c;

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <optional>
 
+#include "output/fragment_backend_spans.hpp"
 #include "raster/rasterizer.hpp"
 #include "setup/interpolation.hpp"
 
@@ -218,15 +219,43 @@ struct Coverage {
   return c;
 }
 
+// The span's inputs, interpolated into `in` at the lanes whose edge values
+// are e + offsets; returns their window depths.
 template <int N>
-void shadeSpan(const setup::TriangleInterpolator& interpolate, const SpanOffsets<N>& offsets,
-               const int64_t e[3], int qx, int qy, uint32_t coverage, FragmentInput<Float<N>>& in,
-               output::FragmentBackend& backend) {
+[[gnu::always_inline]] inline Float<N> interpolateSpan(const setup::TriangleInterpolator& interpolate,
+                                                       const SpanOffsets<N>& offsets, const int64_t e[3],
+                                                       FragmentInput<Float<N>>& in) {
   Float<N> l[3];
   for (int i = 0; i < 3; ++i) l[i] = edgeToFloat<N>(offsets.edge[i] + e[i]);
   Float<N> z;
   interpolate(l, in, z);
-  backend.shadeSpan<N>(qx, qy, coverage, in, z);
+  return z;
+}
+
+template <int N>
+void shadeSpan(const setup::TriangleInterpolator& interpolate, const SpanOffsets<N>& offsets,
+               const int64_t e[3], int qx, int qy, uint32_t coverage, FragmentInput<Float<N>>& in,
+               output::FragmentBackend& backend) {
+  backend.shadeSpan<N>(qx, qy, coverage, in, interpolateSpan<N>(interpolate, offsets, e, in));
+}
+
+// A block whose 64 pixels are all covered and inside the targets: its four
+// rows of quads as whole spans, one of 16 lanes or two of 8 per row. A
+// function of its own, where its values stay in registers: in the block loop
+// of rasterizeTriangleBlocks they are spilled and reloaded around every span.
+template <int N>
+[[gnu::noinline]] void shadeWholeBlock(const setup::TriangleInterpolator& interpolate,
+                                       const SpanOffsets<N>& offsets, const int64_t blockCorner[3],
+                                       const int64_t stepX[3], const int64_t stepY[3], int bx, int by,
+                                       FragmentInput<Float<N>>& in, output::FragmentBackend& backend) {
+  constexpr uint32_t kAllLanes = (1u << N) - 1u;
+  for (int qy = by; qy < by + kBlockSize; qy += 2) {
+    for (int qx = bx; qx < bx + kBlockSize; qx += N / 2) {
+      int64_t e[3];
+      for (int i = 0; i < 3; ++i) e[i] = blockCorner[i] + (qx - bx) * stepX[i] + (qy - by) * stepY[i];
+      backend.shadeSpanInline<N>(qx, qy, kAllLanes, in, interpolateSpan<N>(interpolate, offsets, e, in));
+    }
+  }
 }
 
 }  // namespace
@@ -372,9 +401,8 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
         continue;
       }
 
-      output::BlockDepthWrites writes;
       if (useHiZ) {
-        backend.trackDepthWrites(&writes);
+        backend.beginDepthWrites();
         backend.acceptDepth(output::acceptsBlock(backend.depthCompare(), range.lo, range.hi, bounds));
       }
       const int qx0 = x0 & ~1, qy0 = y0 & ~1;
@@ -387,54 +415,64 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
         quadRow[i] = edgeAt(i, qx0, qy0);
         spanRow[i] = quadRow[i] + (bx - qx0) * stepX[i];
       }
-      for (int qy = qy0; qy < y1; qy += 2) {
-        if (blockSpans && qy + 1 < backend.height()) {
-          // The block's row of four quads as one span of 16 lanes or two of 8.
-          // At 16 lanes a row with one half empty (most rows of small
-          // triangles) runs the other half at 8: the same bits, half the lanes.
-          const int shift = (qy - by) * kBlockSize;
-          const uint32_t left = whole ? 0xffu : spanCoverage<8>(mask, shift);
-          const uint32_t right = whole ? 0xffu : spanCoverage<8>(mask, shift + 4);
-          if (laneWidth == 16 && left && right) {
-            shadeSpan<16>(withFlat(in16, flat16), offsets16.get(stepX, stepY), spanRow, bx, qy,
-                          left | (right << 8), in16, backend);
-          } else {
-            if (left)
-              shadeSpan<8>(withFlat(in8, flat8), offsets8.get(stepX, stepY), spanRow, bx, qy, left, in8,
-                           backend);
-            if (right) {
-              int64_t e[3];
-              for (int i = 0; i < 3; ++i) e[i] = spanRow[i] + halfStepX[i];
-              shadeSpan<8>(withFlat(in8, flat8), offsets8.get(stepX, stepY), e, bx + 4, qy, right, in8,
-                           backend);
-            }
-          }
+      if (whole && blockSpans && by + kBlockSize <= backend.height()) {
+        if (laneWidth == 16) {
+          shadeWholeBlock<16>(withFlat(in16, flat16), offsets16.get(stepX, stepY), spanRow, stepX, stepY, bx,
+                              by, in16, backend);
         } else {
-          int64_t e[3] = {quadRow[0], quadRow[1], quadRow[2]};
-          for (int qx = qx0; qx < x1; qx += 2) {
-            const int shift = (qy - by) * kBlockSize + (qx - bx);
-            // Quad lanes (0,0), (1,0), (0,1), (1,1) from the block's bits.
-            const uint32_t coverage =
-                uint32_t((mask >> shift) & 3) | uint32_t(((mask >> (shift + kBlockSize)) & 3) << 2);
-            if (coverage) {
-              FragmentLanes l[3];
-              for (int i = 0; i < 3; ++i) {
-                l[i].set(0, float(e[i]));
-                l[i].set(1, float(e[i] + stepX[i]));
-                l[i].set(2, float(e[i] + stepY[i]));
-                l[i].set(3, float(e[i] + stepX[i] + stepY[i]));
-              }
-              FragmentLanes z;
-              withFlat(in, flat4)(l, in, z);
-              backend.shadeQuad(qx, qy, coverage, in, z);
-            }
-            for (int i = 0; i < 3; ++i) e[i] += 2 * stepX[i];
-          }
+          shadeWholeBlock<8>(withFlat(in8, flat8), offsets8.get(stepX, stepY), spanRow, stepX, stepY, bx, by,
+                             in8, backend);
         }
-        for (int i = 0; i < 3; ++i) quadRow[i] += quadStepY[i], spanRow[i] += quadStepY[i];
+      } else {
+        for (int qy = qy0; qy < y1; qy += 2) {
+          if (blockSpans && qy + 1 < backend.height()) {
+            // The block's row of four quads as one span of 16 lanes or two of 8.
+            // At 16 lanes a row with one half empty (most rows of small
+            // triangles) runs the other half at 8: the same bits, half the lanes.
+            const int shift = (qy - by) * kBlockSize;
+            const uint32_t left = whole ? 0xffu : spanCoverage<8>(mask, shift);
+            const uint32_t right = whole ? 0xffu : spanCoverage<8>(mask, shift + 4);
+            if (laneWidth == 16 && left && right) {
+              shadeSpan<16>(withFlat(in16, flat16), offsets16.get(stepX, stepY), spanRow, bx, qy,
+                            left | (right << 8), in16, backend);
+            } else {
+              if (left)
+                shadeSpan<8>(withFlat(in8, flat8), offsets8.get(stepX, stepY), spanRow, bx, qy, left, in8,
+                             backend);
+              if (right) {
+                int64_t e[3];
+                for (int i = 0; i < 3; ++i) e[i] = spanRow[i] + halfStepX[i];
+                shadeSpan<8>(withFlat(in8, flat8), offsets8.get(stepX, stepY), e, bx + 4, qy, right, in8,
+                             backend);
+              }
+            }
+          } else {
+            int64_t e[3] = {quadRow[0], quadRow[1], quadRow[2]};
+            for (int qx = qx0; qx < x1; qx += 2) {
+              const int shift = (qy - by) * kBlockSize + (qx - bx);
+              // Quad lanes (0,0), (1,0), (0,1), (1,1) from the block's bits.
+              const uint32_t coverage =
+                  uint32_t((mask >> shift) & 3) | uint32_t(((mask >> (shift + kBlockSize)) & 3) << 2);
+              if (coverage) {
+                FragmentLanes l[3];
+                for (int i = 0; i < 3; ++i) {
+                  l[i].set(0, float(e[i]));
+                  l[i].set(1, float(e[i] + stepX[i]));
+                  l[i].set(2, float(e[i] + stepY[i]));
+                  l[i].set(3, float(e[i] + stepX[i] + stepY[i]));
+                }
+                FragmentLanes z;
+                withFlat(in, flat4)(l, in, z);
+                backend.shadeQuad(qx, qy, coverage, in, z);
+              }
+              for (int i = 0; i < 3; ++i) e[i] += 2 * stepX[i];
+            }
+          }
+          for (int i = 0; i < 3; ++i) quadRow[i] += quadStepY[i], spanRow[i] += quadStepY[i];
+        }
       }
       if (useHiZ) {
-        backend.trackDepthWrites(nullptr);
+        const output::BlockDepthWrites writes = backend.endDepthWrites();
         backend.acceptDepth(false);
         hiz->update(tbx, tby, writes);
       }

@@ -45,7 +45,9 @@ struct VaryingGroups {
 // computes the rest. Per lane the operations are interpolateTriangle's.
 class TriangleInterpolator {
  public:
-  TriangleInterpolator(const TriangleSetup& t, const VaryingGroups& groups) : t_(t), g_(groups) {}
+  // The depth steps from vertex 0 are taken once here, not per pixel: the same float subtractions.
+  TriangleInterpolator(const TriangleSetup& t, const VaryingGroups& groups)
+      : t_(t), g_(groups), dz1_(t.z[1] - t.z[0]), dz2_(t.z[2] - t.z[0]) {}
 
   // The flat varyings: the provoking vertex's values.
   template <class F> void writeFlat(const float* flat, FragmentInput<F>& in) const {
@@ -76,8 +78,7 @@ class TriangleInterpolator {
     }
     // Relative to vertex 0, so that a triangle of constant depth gets exactly
     // that depth (the three weights do not sum to exactly 1 in float).
-    const F z0(t.z[0]);
-    z = z0 + b1 * (F(t.z[1]) - z0) + b2 * (F(t.z[2]) - z0) + F(t.depthBias);  // = depthAt per lane
+    z = F(t.z[0]) + b1 * F(dz1_) + b2 * F(dz2_) + F(t.depthBias);  // = depthAt per lane
     in.fragCoord.z = z;
     in.fragCoord.w = sum * invArea;
   }
@@ -85,6 +86,7 @@ class TriangleInterpolator {
  private:
   const TriangleSetup& t_;
   const VaryingGroups& g_;
+  float dz1_, dz2_;  // z[1] - z[0], z[2] - z[0]
 };
 
 // The interpolated inputs, window depth and fragCoord.z/w of the lanes whose
