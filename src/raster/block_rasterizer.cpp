@@ -107,29 +107,25 @@ template <int N> simd::detail::VectorOf<int64_t, N> laneBit(int b) {
   return m;
 }
 
-// Edge values of a span's N lanes relative to its top-left pixel centre.
-// Computed on a triangle's first span (most triangles of a dense mesh have
-// none); left uninitialised until then rather than held in a std::optional,
-// which would zero its hundreds of bytes on every call.
-template <int N> struct SpanOffsets {
-  simd::detail::VectorOf<int64_t, N> edge[3]{};  // zeroed: GCC -O3 cannot see that get() sets them first
-  bool ready = false;
-  const SpanOffsets& get(const int64_t stepX[3], const int64_t stepY[3]) {
-    if (!ready) {
-      // Lane k is pixel (2 (k / 4) + (k & 1), (k >> 1) & 1): x from lane bits
-      // 0, 2 and 3, y from lane bit 1. Exact int64 ands and adds (int64 lane
-      // multiplies are not AVX2 instructions).
-      using V = simd::detail::VectorOf<int64_t, N>;
-      const V bit0 = laneBit<N>(0), bit1 = laneBit<N>(1), bit2 = laneBit<N>(2), bit3 = laneBit<N>(3);
-      for (int i = 0; i < 3; ++i) {
-        const V sx = V{} + stepX[i], sy = V{} + stepY[i];
-        edge[i] = (sx & bit0) + ((sx + sx) & bit2) + ((sx * 4) & bit3) + (sy & bit1);
-      }
-      ready = true;
+}  // namespace
+
+template <int N> const SpanOffsets<N>& SpanOffsets<N>::get(const int64_t stepX[3], const int64_t stepY[3]) {
+  if (!ready) {
+    // Lane k is pixel (2 (k / 4) + (k & 1), (k >> 1) & 1): x from lane bits
+    // 0, 2 and 3, y from lane bit 1. Exact int64 ands and adds (int64 lane
+    // multiplies are not AVX2 instructions).
+    using V = simd::detail::VectorOf<int64_t, N>;
+    const V bit0 = laneBit<N>(0), bit1 = laneBit<N>(1), bit2 = laneBit<N>(2), bit3 = laneBit<N>(3);
+    for (int i = 0; i < 3; ++i) {
+      const V sx = V{} + stepX[i], sy = V{} + stepY[i];
+      edge[i] = (sx & bit0) + ((sx + sx) & bit2) + ((sx * 4) & bit3) + (sy & bit1);
     }
-    return *this;
+    ready = true;
   }
-};
+  return *this;
+}
+
+namespace {
 
 // The lanes of span bits from a block's coverage: quad q takes bits
 // 2q, 2q + 1 of `row` and of the row below.
@@ -341,8 +337,9 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
   in.frontFacing = in8.frontFacing = in16.frontFacing = t.frontFacing;
   in.primitiveId = in8.primitiveId = in16.primitiveId = info.primitiveId;
   const bool spans = laneWidth > 4 && backend.spans();
-  SpanOffsets<8> offsets8;
-  SpanOffsets<16> offsets16;
+  SpanOffsets<8>& offsets8 = scratch.offsets8;
+  SpanOffsets<16>& offsets16 = scratch.offsets16;
+  offsets8.ready = offsets16.ready = false;  // this triangle's are computed on its first span
   const std::optional<setup::VaryingGroups> ownGroups =
       info.groups ? std::nullopt
                   : std::optional<setup::VaryingGroups>(std::in_place, info.varyingCount, info.modes);

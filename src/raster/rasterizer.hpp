@@ -37,13 +37,24 @@ void rasterizeTriangle(const setup::TriangleSetup& t, const InterpolationInfo& i
 // where the back end allows it, blocks whose stored depths the triangle's
 // depth range cannot pass are rejected before interpolation (`hiz` holds the
 // tile's block bounds; may be null).
+// Edge values of a span's N lanes relative to its top-left pixel centre, for
+// one triangle: computed on its first span (most triangles of a dense mesh
+// have none).
+template <int N> struct SpanOffsets {
+  simd::detail::VectorOf<int64_t, N> edge[3]{};
+  bool ready = false;
+  const SpanOffsets& get(const int64_t stepX[3], const int64_t stepY[3]);
+};
+
 // Per-thread storage of the fast rasterizer, kept between triangles: the
-// fragment inputs at each width are 0.5 to 2 KiB, too much to clear for
-// every small triangle.
+// fragment inputs at each width are 0.5 to 2 KiB and the span offsets
+// hundreds of bytes, too much to clear for every small triangle.
 struct BlockRasterScratch {
   FragmentInput<Float<4>> in4;
   FragmentInput<Float<8>> in8;
   FragmentInput<Float<16>> in16;
+  SpanOffsets<8> offsets8;
+  SpanOffsets<16> offsets16;
 };
 
 // `laneWidth` (4, 8 or 16) is how many lanes the fragment stages run at once:
