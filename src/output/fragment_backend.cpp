@@ -110,13 +110,14 @@ void FragmentBackend::endTileMemory() {
   const int w = tileX1_ - tileX0_, h = tileY1_ - tileY0_;
   for (uint32_t m = tileColorSlots_; m; m &= m - 1) {
     const int t = std::countr_zero(m);
-    copyPixels(colorWindow_[t], targetColor_[t], tileX0_, tileY0_, w, h);
+    streamPixels(colorWindow_[t], targetColor_[t], tileX0_, tileY0_, w, h);
     colorWindow_[t] = targetColor_[t];
   }
   if (depthStencilActive_) {
-    if (tileDepthWritten_) copyPixels(depthWindow_, targetDepth_, tileX0_, tileY0_, w, h);
+    if (tileDepthWritten_) streamPixels(depthWindow_, targetDepth_, tileX0_, tileY0_, w, h);
     depthWindow_ = targetDepth_;
   }
+  finishStreaming();
 }
 
 void FragmentBackend::resolveSpanTargets() {

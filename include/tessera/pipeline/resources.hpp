@@ -17,6 +17,7 @@
 #include <type_traits>
 #include <vector>
 
+#include <tessera/core/cache_line_allocator.hpp>
 #include <tessera/core/limits.hpp>
 #include <tessera/math/vec.hpp>
 #include <tessera/pipeline/formats.hpp>
@@ -234,7 +235,7 @@ class ColorTarget {
   uint32_t bytesPerPixel_;  // colorFormatSize(format_), kept for the per-pixel address arithmetic
   // Mutable: a pending clear is logically in the pixels already, so const
   // accessors may write it there.
-  mutable std::vector<std::byte> data_;
+  mutable std::vector<std::byte, CacheLineAllocator<std::byte>> data_;
   std::array<std::byte, 16> clearPixel_{};  // the last clear's value, in the format
   detail::PendingClear clear_;
 };
@@ -305,7 +306,7 @@ class DepthStencilTarget {
   int width_, height_, samples_;
   DepthFormat format_;
   // Mutable: a pending clear is logically in the values already.
-  mutable std::vector<uint32_t> depth_;
+  mutable std::vector<uint32_t, CacheLineAllocator<uint32_t>> depth_;
   mutable std::vector<uint8_t> stencil_;
   uint32_t clearWord_ = 0;  // the last clear's depth word and stencil value
   uint8_t clearStencil_ = 0;
