@@ -3,6 +3,7 @@
 // every accessor sees the cleared values, a draw sees them under its
 // triangles, and the image equals the reference path's at every thread count.
 #include <thread>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -91,6 +92,35 @@ TEST(FastClear, TilesADrawDoesNotTouchStillReadAsCleared) {
     EXPECT_EQ(test::rgba8(color, kW - 1, kH - 1)[0], 0);
     EXPECT_EQ(ds.depth(10, 10), 0.5f);
     EXPECT_EQ(ds.depth(kW - 1, kH - 1), 1.0f);
+  }
+}
+
+// A draw that does not test depth leaves the depth clear pending where it
+// draws: the depth still reads as cleared, and a later depth-tested draw
+// tests against it (the reference path writes the clear before the draw).
+TEST(FastClear, ADrawWithoutDepthTestKeepsTheDepthClear) {
+  auto frame = [](RenderPath path, int threads) {
+    Renderer renderer(threads);
+    renderer.setPath(path);
+    ColorTarget color(kW, kH);
+    DepthStencilTarget ds(kW, kH);
+    color.clear({0.0f, 0.0f, 0.0f, 1.0f});
+    ds.clear(0.25f);
+    PassThroughVs<0> vs;
+    ConstantColorFs blue{{0.0f, 0.0f, 1.0f, 1.0f}};
+    const std::vector<Vec4f> screen = {{-1, -1, 0, 1}, {3, -1, 0, 1}, {-1, 3, 0, 1}};
+    test::drawTriangleList(renderer, {{&color}, &ds}, PipelineState{}, bindShaders(vs, blue), screen);
+    const float afterColorOnly = ds.depth(kW / 2, kH / 2);
+    drawCorner(renderer, color, ds);  // at depth 0.5: fails against 0.25
+    return std::make_tuple(color.toRGBA8(), afterColorOnly, ds.depth(10, 10));
+  };
+  const auto reference = frame(RenderPath::Reference, 1);
+  EXPECT_EQ(std::get<0>(reference)[(10 * kW + 10) * 4 + 2], 255);  // blue: the corner failed
+  for (const int threads : {1, 2}) {
+    const auto fast = frame(RenderPath::Fast, threads);
+    EXPECT_EQ(std::get<0>(fast), std::get<0>(reference)) << threads << " threads";
+    EXPECT_EQ(std::get<1>(fast), 0.25f) << threads << " threads";
+    EXPECT_EQ(std::get<2>(fast), 0.25f) << threads << " threads";
   }
 }
 

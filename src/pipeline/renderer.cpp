@@ -773,7 +773,10 @@ class DrawContext {
           }
         }
         clears_->colors(tile);  // the targets not in tile memory
-        start.depthCleared = clears_->depthStencil(tile, start.depthWord, local && backend.tileDepth());
+        // A draw that neither tests nor writes depth or stencil leaves their
+        // clear pending (W2 would otherwise write a whole depth buffer it
+        // never reads).
+        if (backend.tileDepth()) start.depthCleared = clears_->depthStencil(tile, start.depthWord, local);
       }
       if (local) {
         backend.beginTileMemory(scratch_.tileMemory[size_t(worker)], inTarget.x0, inTarget.y0, inTarget.x1,
