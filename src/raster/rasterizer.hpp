@@ -31,12 +31,6 @@ struct InterpolationInfo {
 void rasterizeTriangle(const setup::TriangleSetup& t, const InterpolationInfo& info,
                        const setup::PixelRect& clip, output::FragmentBackend& backend);
 
-// The fast path for the part of `t` inside `tile` (a kTileSize-aligned tile):
-// 8x8 blocks that the edge functions show to be outside are skipped without
-// visiting a pixel, blocks wholly inside need no per-pixel edge test, and,
-// where the back end allows it, blocks whose stored depths the triangle's
-// depth range cannot pass are rejected before interpolation (`hiz` holds the
-// tile's block bounds; may be null).
 // Edge values of a span's N lanes relative to its top-left pixel centre, for
 // one triangle: computed on its first span (most triangles of a dense mesh
 // have none).
@@ -57,6 +51,12 @@ struct BlockRasterScratch {
   SpanOffsets<16> offsets16;
 };
 
+// The fast path for the part of `t` inside `tile` (a kTileSize-aligned tile):
+// 8x8 blocks that the edge functions show to be outside are skipped without
+// visiting a pixel, blocks wholly inside need no per-pixel edge test, and,
+// where the back end allows it, blocks whose stored depths the triangle's
+// depth range cannot pass are rejected before interpolation (`hiz` holds the
+// tile's block bounds; may be null).
 // `laneWidth` (4, 8 or 16) is how many lanes the fragment stages run at once:
 // 4 shades quad by quad, 8 and 16 two and four quads side by side where the
 // back end has spans.
