@@ -163,7 +163,8 @@ struct PhongVertexShader {
 };
 
 // WORKLOADS.md's W4 shading, written in the order of glpeer's GLSL (FS_PHONG) so that the float
-// operations are the same ones.
+// operations are the same ones, but for the power of 32, taken by squaring (llvmpipe's pow is
+// its own approximation either way).
 struct PhongFragmentShader {
   Vec3f eye;    // world space
   Vec3f light;  // normalised, towards the light
@@ -176,7 +177,11 @@ struct PhongFragmentShader {
     const Vec3<F> h = normalize(l + v);
     const F zero(0.0f), one(1.0f);
     const F diffuse = F(0.1f) + F(0.9f) * max(dot(n, l), zero);
-    const F specular = F(0.5f) * pow(max(dot(n, h), zero), F(32.0f));
+    // x^32 by five squarings: the same power without the general pow's log
+    // and exp, which took a tenth of the frame at one thread.
+    F x32 = max(dot(n, h), zero);
+    for (int i = 0; i < 5; ++i) x32 = x32 * x32;
+    const F specular = F(0.5f) * x32;
     const Vec3<F> c = Vec3<F>(F(base.x), F(base.y), F(base.z)) * diffuse + Vec3<F>(specular);
     out.colors[0] = Vec4<F>(clamp(c.x, zero, one), clamp(c.y, zero, one), clamp(c.z, zero, one), one);
   }
