@@ -246,6 +246,51 @@ TEST(SamplerFilter, Rgba8TrilinearMatchesTheFixedPointRule) {
   }
 }
 
+// Vectors whose lanes all minify between the same two levels take a path of their own
+// (filterRgba8WordsInLevelPair): each lane still gives the bits of the same lookup alone, for both
+// minification filters, with repeat and clamp-to-edge, on 4, 8 and 16 lanes; and so do vectors where one
+// lane leaves that case (magnifies, or lies in another level pair).
+template <int N> void checkLevelPairLanes(const Texture& t, const Sampler& s, std::mt19937& rng) {
+  using F = Float<N>;
+  std::uniform_real_distribution<float> coord(-2.0f, 2.0f), unit(0.0f, 1.0f);
+  for (int round = 0; round < 512; ++round) {
+    const int level = int(rng() % unsigned(t.levels() - 1));
+    std::array<float, N> u{}, v{}, lod{};
+    for (int l = 0; l < N; ++l) {
+      u[size_t(l)] = coord(rng), v[size_t(l)] = coord(rng);
+      lod[size_t(l)] = std::min(float(level) + unit(rng), std::nextafter(float(level + 1), 0.0f));
+    }
+    if (round % 4 == 1) lod[size_t(rng() % N)] = float(level);  // one lane at the level: mip weight 0
+    if (round % 4 == 2) lod[size_t(rng() % N)] = -0.5f;         // one lane magnifies
+    if (round % 4 == 3) lod[size_t(rng() % N)] = float(t.levels()) - 0.5f;  // one lane at the last level
+    const Vec4<F> wide =
+        sampleLevel(t, s, Vec2<F>(F::load(u.data()), F::load(v.data())), F::load(lod.data()));
+    for (int l = 0; l < N; ++l) {
+      const Vec4f one = sampleLevel(t, s, Vec2f(u[size_t(l)], v[size_t(l)]), lod[size_t(l)]);
+      for (int c = 0; c < 4; ++c) {
+        ASSERT_EQ(wide[c][l], one[c])
+            << "N " << N << " lane " << l << " lod " << lod[size_t(l)] << " min filter " << int(s.minFilter);
+      }
+    }
+  }
+}
+
+TEST(SamplerFilter, Rgba8LanesInOneLevelPairGiveTheirOwnLookups) {
+  Texture t(TextureDesc{TextureType::Tex2D, TextureFormat::RGBA8_UNorm, 32, 16, 1, 1, 0});
+  std::mt19937 rng(11);
+  for (int l = 0; l < t.levels(); ++l)
+    for (auto& b : t.levelData(l)) b = uint8_t(rng());
+  for (const AddressMode mode : {AddressMode::Repeat, AddressMode::ClampToEdge}) {
+    for (const Filter minFilter : {Filter::Linear, Filter::Nearest}) {
+      Sampler s = Sampler::trilinear(mode);
+      s.minFilter = minFilter;
+      checkLevelPairLanes<16>(t, s, rng);
+      checkLevelPairLanes<8>(t, s, rng);
+      checkLevelPairLanes<4>(t, s, rng);
+    }
+  }
+}
+
 TEST(SamplerFilter, Rgba8HugeAndNanCoordinatesAreDefined) {
   const Texture t =
       rgba8Texture({TextureType::Tex2D, TextureFormat::RGBA8_UNorm, 2, 1}, {0xff00'0010u, 0xff00'0020u});

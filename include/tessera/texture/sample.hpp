@@ -821,10 +821,47 @@ template <class F> struct FloatTexelsAt {
   }
 };
 
+// The common case of a mipmapped RGBA8 lookup on a vector, taken before selectLevels: every lane
+// minifies (lambda above the magnification threshold and below q) between the same two levels (one
+// floor(lambda)) of one layer. Both levels are then addressed on whole vectors and blended by the mip
+// fraction without selectLevels' per-lane choices; the words are those selectLevels gives (lerpUnorm8
+// with weight 0 is the first level's word, so no lane needs a select). False, having computed nothing
+// that is kept, when a lane falls outside the case.
+template <class F>
+[[gnu::always_inline]] inline bool filterRgba8WordsInLevelPair(const Texture& tex, const Sampler& smp,
+                                                               int dims, const Vec3<F>& p,
+                                                               const IntT<F>& layer, const F& lambda,
+                                                               IntT<F>& words) {
+  const int q = tex.levels() - 1;
+  if (tex.format() != TextureFormat::RGBA8_UNorm || smp.mipFilter != MipFilter::Linear || q == 0)
+    return false;
+  const bool halfC = smp.magFilter == Filter::Linear && smp.minFilter == Filter::Nearest;
+  const F fl = simd::floor(lambda);
+  const float first = get(fl, 0);
+  const int layer0 = get(layer, 0);
+  if (!simd::all(mAnd(lambda > F(halfC ? 0.5f : 0.0f), lambda < F(float(q)))) || !simd::all(fl == F(first)) ||
+      !simd::all(layer == IntT<F>(layer0))) {
+    return false;
+  }
+  const int d1 = int(first);
+  Rgba8Level<F> lv1, lv2;
+  if (!lv1.init(tex, smp, d1, layer0) || !lv2.init(tex, smp, d1 + 1, layer0)) return false;
+  const IntT<F> a = filterRgba8WordsIn(tex, smp, dims, smp.minFilter, p, layer, IntT<F>(d1),
+                                       F(float(lv1.level->width)), F(float(lv1.level->height)), &lv1);
+  const IntT<F> b = filterRgba8WordsIn(tex, smp, dims, smp.minFilter, p, layer, IntT<F>(d1 + 1),
+                                       F(float(lv2.level->width)), F(float(lv2.level->height)), &lv2);
+  words = lerpUnorm8(a, b, Rgba8Words<F>::weight(lambda - fl));
+  return true;
+}
+
 template <class F>
 Vec4<F> sampleAtLambda(const Texture& tex, const Sampler& smp, int dims, const Vec3<F>& p,
                        const IntT<F>& layer, const F& lambda, const F* ref) {
   if (filtersRgba8Words(tex, smp, dims, ref != nullptr)) {
+    if constexpr (kLanes<F> >= 2) {
+      IntT<F> words;
+      if (filterRgba8WordsInLevelPair(tex, smp, dims, p, layer, lambda, words)) return rgba8Texels<F>(words);
+    }
     return rgba8Texels<F>(
         selectLevels<Rgba8Words<F>>(tex, smp, lambda, Rgba8WordsAt<F>{tex, smp, dims, p, layer}));
   }
