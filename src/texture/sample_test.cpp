@@ -870,6 +870,52 @@ TEST(SamplerDeterminism, CoherentQuadsGiveTheOneLaneBits) {
   EXPECT_EQ(lookups, 3 * 4 * 7 * 64);
 }
 
+// The 16-lane RGBA8 path guesses the level from the exponent of rho^2 before the level of detail is
+// known (guessLevel) and checks the guess against it. Footprints just below and above powers of two
+// (where log2's rounding and the guess disagree), LOD biases and LOD clamps (where the guess is often one
+// level off) must all give the one-lane bits.
+TEST(SamplerDeterminism, LevelGuessesRightOrWrongGiveTheOneLaneBits) {
+  Texture t = noiseTexture({TextureType::Tex2D, TextureFormat::RGBA8_UNorm, 64, 64, 1, 1, 0});
+  t.generateMipmaps();
+  using F = Float<16>;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  int lookups = 0;
+  for (const float bias : {0.0f, 0.75f, -0.4f, 1.0f}) {
+    for (const float minLod : {-1000.0f, 1.5f}) {
+      Sampler s = Sampler::trilinear(AddressMode::Repeat);
+      s.lodBias = bias;
+      s.minLod = minLod;
+      s.maxLod = minLod > 0.0f ? 3.25f : 1000.0f;
+      for (int k = 0; k < 6; ++k) {
+        for (const float nudge : {-1.0f, 0.0f, 1.0f}) {
+          // A footprint of 2^k texels a pixel, one float step below or above it.
+          const float texels =
+              std::nextafter(std::ldexp(1.0f, k), nudge < 0 ? 0.0f : (nudge > 0 ? 1e9f : 1.0f));
+          const float step = (nudge == 0.0f ? std::ldexp(1.0f, k) : texels) / float(t.width());
+          const float ox = unit(rng), oy = unit(rng);
+          F u, v;
+          for (int l = 0; l < 16; ++l) {
+            u.set(l, ox + float(2 * (l / 4) + (l & 1)) * step);
+            v.set(l, oy + float((l >> 1) & 1) * step);
+          }
+          const Vec2<F> dx(F(step), F(0.0f)), dy(F(0.0f), F(step));
+          const Vec4<F> wide = sampleGrad(t, s, Vec2<F>(u, v), dx, dy);
+          for (int l = 0; l < 16; ++l) {
+            const Vec4f one = sampleGrad(t, s, Vec2f(u[l], v[l]), Vec2f(step, 0.0f), Vec2f(0.0f, step));
+            for (int c = 0; c < 4; ++c) {
+              ASSERT_EQ(wide[c][l], one[c]) << "bias " << bias << " minLod " << minLod << " 2^" << k
+                                            << " nudge " << nudge << " lane " << l;
+            }
+          }
+          ++lookups;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(lookups, 4 * 2 * 6 * 3);
+}
+
 TEST(SamplerDeterminism, SameBitsAtEveryLaneWidth) {
   const Texture rgba = [] {
     Texture t = noiseTexture({TextureType::Tex2D, TextureFormat::RGBA8_UNorm, 64, 32, 1, 1, 0});

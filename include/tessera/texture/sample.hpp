@@ -67,8 +67,10 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <concepts>
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 #include <tessera/core/error.hpp>
@@ -826,24 +828,26 @@ template <class F> struct FloatTexelsAt {
 // floor(lambda)) of one layer. Both levels are then addressed on whole vectors and blended by the mip
 // fraction without selectLevels' per-lane choices; the words are those selectLevels gives (lerpUnorm8
 // with weight 0 is the first level's word, so no lane needs a select). False, having computed nothing
-// that is kept, when a lane falls outside the case.
+// that is kept, when a lane falls outside the case. `levelGuess`, when not negative, is the caller's
+// guess of floor(lambda), known before lambda itself (sampleWithGradients): the loads then need not
+// wait for lambda, and a wrong guess only sends the lookup to selectLevels.
 template <class F>
 [[gnu::always_inline]] inline bool filterRgba8WordsInLevelPair(const Texture& tex, const Sampler& smp,
                                                                int dims, const Vec3<F>& p,
                                                                const IntT<F>& layer, const F& lambda,
-                                                               IntT<F>& words) {
+                                                               int levelGuess, IntT<F>& words) {
   const int q = tex.levels() - 1;
   if (tex.format() != TextureFormat::RGBA8_UNorm || smp.mipFilter != MipFilter::Linear || q == 0)
     return false;
   const bool halfC = smp.magFilter == Filter::Linear && smp.minFilter == Filter::Nearest;
   const F fl = simd::floor(lambda);
-  const float first = get(fl, 0);
+  const float first = levelGuess >= 0 ? float(levelGuess) : get(fl, 0);
   const int layer0 = get(layer, 0);
   if (!simd::all(mAnd(lambda > F(halfC ? 0.5f : 0.0f), lambda < F(float(q)))) || !simd::all(fl == F(first)) ||
       !simd::all(layer == IntT<F>(layer0))) {
     return false;
   }
-  const int d1 = int(first);
+  const int d1 = levelGuess >= 0 ? levelGuess : int(first);
   Rgba8Level<F> lv1, lv2;
   if (!lv1.init(tex, smp, d1, layer0) || !lv2.init(tex, smp, d1 + 1, layer0)) return false;
   const IntT<F> a = filterRgba8WordsIn(tex, smp, dims, smp.minFilter, p, layer, IntT<F>(d1),
@@ -856,11 +860,13 @@ template <class F>
 
 template <class F>
 Vec4<F> sampleAtLambda(const Texture& tex, const Sampler& smp, int dims, const Vec3<F>& p,
-                       const IntT<F>& layer, const F& lambda, const F* ref) {
+                       const IntT<F>& layer, const F& lambda, const F* ref, int levelGuess = -1) {
   if (filtersRgba8Words(tex, smp, dims, ref != nullptr)) {
     if constexpr (kLanes<F> >= 2) {
       IntT<F> words;
-      if (filterRgba8WordsInLevelPair(tex, smp, dims, p, layer, lambda, words)) return rgba8Texels<F>(words);
+      if (filterRgba8WordsInLevelPair(tex, smp, dims, p, layer, lambda, levelGuess, words)) {
+        return rgba8Texels<F>(words);
+      }
     }
     return rgba8Texels<F>(
         selectLevels<Rgba8Words<F>>(tex, smp, lambda, Rgba8WordsAt<F>{tex, smp, dims, p, layer}));
@@ -871,6 +877,19 @@ Vec4<F> sampleAtLambda(const Texture& tex, const Sampler& smp, int dims, const V
 template <class F> [[gnu::always_inline]] inline F finalLambda(const Sampler& smp, const F& lambdaBase) {
   const float bias = simd::clamp(smp.lodBias, -kMaxLodBias, kMaxLodBias);
   return simd::clamp(lambdaBase + F(bias), F(smp.minLod), F(smp.maxLod));
+}
+
+// A guess of floor(lambda) in the first lane from the exponent of its rho^2 (1D: rho) alone, a few scalar
+// operations where log2Float takes a division and a polynomial: log2 lies in [e, e + 1), so without
+// anisotropy floor(lambda) is floor(e / 2 + bias) unless rounding or the LOD clamps move it. Only a guess:
+// filterRgba8WordsInLevelPair checks it against lambda. In [-1, 64] whatever the input.
+inline int guessLevel(const Sampler& smp, float rho2, int dims) {
+  uint32_t bits;
+  std::memcpy(&bits, &rho2, sizeof bits);
+  const float e = float(int((bits >> 23) & 0xffu) - 127);
+  const float bias = std::clamp(smp.lodBias, -kMaxLodBias, kMaxLodBias);
+  const float lambda = std::clamp((dims == 1 ? e : 0.5f * e) + bias, smp.minLod, smp.maxLod);
+  return int(std::clamp(std::floor(lambda), -1.0f, 64.0f));
 }
 
 // Implicit or gradient LOD (section 8.14.1), with EXT_texture_filter_anisotropic's probes.
@@ -899,8 +918,10 @@ template <class F>
   if (maxProbes < 2 || dims == 1) {
     // log2(rho) as log2(rho^2) / 2: no square root on the level of detail's path (it differs from
     // log2(sqrt(rho^2)) only in the last bits, by the square root's rounding).
-    const F lambda = dims == 1 ? log2Float(simd::max(px2, py2)) : F(0.5f) * log2Float(simd::max(px2, py2));
-    return sampleAtLambda(tex, smp, dims, p, layer, finalLambda(smp, lambda), ref);
+    const F rho2 = simd::max(px2, py2);
+    const F lambda = dims == 1 ? log2Float(rho2) : F(0.5f) * log2Float(rho2);
+    return sampleAtLambda(tex, smp, dims, p, layer, finalLambda(smp, lambda), ref,
+                          guessLevel(smp, get(rho2, 0), dims));
   }
   const F px = simd::sqrt(px2), py = simd::sqrt(py2);
   const F pmax = simd::max(px, py), pmin = simd::min(px, py);
