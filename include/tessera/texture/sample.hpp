@@ -973,14 +973,18 @@ template <class F> F cubeDerivative(F c, F dc, F absMa, F dAbsMa) {
   return (dc * absMa - c * dAbsMa) / (F(2.0f) * absMa * absMa);
 }
 
-inline void checkCoordinates(const Texture& tex, int coordDims, const char* function) {
+[[noreturn, gnu::cold, gnu::noinline]] inline void throwCoordinates(TextureType type, int needed,
+                                                                    int coordDims, const char* function) {
+  throw Error(ErrorCode::InvalidArgument, std::string(function) + ": a " + toString(type) +
+                                              " texture takes " + std::to_string(needed) +
+                                              " coordinates, not " + std::to_string(coordDims));
+}
+// Inline, its message built out of line: every lookup checks, and a call would cost the caller's vector
+// registers.
+[[gnu::always_inline]] inline void checkCoordinates(const Texture& tex, int coordDims, const char* function) {
   const TextureType type = tex.type();
   const int needed = type == TextureType::Tex1D ? 1 : (type == TextureType::Tex2D ? 2 : 3);
-  if (coordDims != needed) {
-    throw Error(ErrorCode::InvalidArgument, std::string(function) + ": a " + toString(type) +
-                                                " texture takes " + std::to_string(needed) +
-                                                " coordinates, not " + std::to_string(coordDims));
-  }
+  if (coordDims != needed) throwCoordinates(type, needed, coordDims, function);
 }
 
 // Everything the public functions share: coordinates per texture type, then LOD and filtering.
