@@ -315,6 +315,97 @@ TEST_P(InterpolationTest, FragCoordIsThePixelCentreInWindowCoordinatesWithWindow
   EXPECT_EQ(checked, 48 * 40);
 }
 
+// A shader that declares kReadsFragCoord = false and reads it anyway: 1 in each component that is NaN.
+struct UndeclaredFragCoordFs {
+  static constexpr bool kReadsFragCoord = false;
+  template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
+    const F one(1.0f), zero(0.0f);
+    out.colors[0] = Vec4<F>(simd::select(simd::isNan(in.fragCoord.x), one, zero),
+                            simd::select(simd::isNan(in.fragCoord.y), one, zero),
+                            simd::select(simd::isNan(in.fragCoord.z), one, zero),
+                            simd::select(simd::isNan(in.fragCoord.w), one, zero));
+  }
+};
+
+// Such a shader sees NaN in every component and lane, on every path, lane width and thread count, for
+// triangles, multisampled triangles, lines and points, also after draws whose shader read fragCoord
+// (the fast path keeps its inputs between draws); and a shader that reads it still gets it after one
+// that does not.
+TEST(FragCoordDeclaration, AShaderThatDoesNotReadItSeesNaNEverywhere) {
+  struct Setup {
+    RenderPath path;
+    int lanes, threads, samples;
+    Topology topology;
+  };
+  const Setup setups[] = {
+      {RenderPath::Reference, 4, 1, 1, Topology::TriangleList},
+      {RenderPath::Fast, 4, 1, 1, Topology::TriangleList},
+      {RenderPath::Fast, 8, 2, 1, Topology::TriangleList},
+      {RenderPath::Fast, 16, 2, 1, Topology::TriangleList},
+      {RenderPath::Fast, 16, 1, 4, Topology::TriangleList},
+      {RenderPath::Reference, 4, 1, 4, Topology::TriangleList},
+      {RenderPath::Fast, 16, 2, 1, Topology::LineList},
+      {RenderPath::Fast, 16, 2, 1, Topology::PointList},
+      {RenderPath::Fast, 16, 2, 4, Topology::PointList},
+  };
+  constexpr int kS = 40;
+  for (const Setup& s : setups) {
+    const std::string what = std::string(s.path == RenderPath::Fast ? "fast" : "reference") + " lanes " +
+                             std::to_string(s.lanes) + " threads " + std::to_string(s.threads) + " samples " +
+                             std::to_string(s.samples) + " topology " + std::to_string(int(s.topology));
+    ColorTarget color(kS, kS, ColorFormat::RGBA8_UNorm, s.samples);
+    DepthStencilTarget depth(kS, kS, DepthFormat::D32_Float, s.samples);
+    Framebuffer fb{{&color}, &depth};
+    PipelineState state;
+    state.topology = s.topology;
+    state.depth.testEnable = true;
+    state.depth.compare = CompareOp::Always;
+    state.raster.pointSize = 5.0f;
+    Renderer r(s.threads);
+    r.setPath(s.path);
+    r.setLaneWidth(s.lanes);
+    test::PassThroughVs<0> vs;
+    FragCoordFs reads;
+    UndeclaredFragCoordFs undeclared;
+    std::vector<Vec4f> positions;
+    if (s.topology == Topology::TriangleList) {
+      positions = {{-1, -1, 0.25f, 1}, {1, -1, 0.25f, 1}, {1, 1, 0.25f, 1},
+                   {-1, -1, 0.25f, 1}, {1, 1, 0.25f, 1},  {-1, 1, 0.25f, 1}};
+    } else if (s.topology == Topology::LineList) {
+      for (int k = 0; k < 8; ++k) {
+        const float y = -0.9f + 0.25f * float(k);
+        positions.push_back({-0.95f, y, 0.25f, 1}), positions.push_back({0.95f, y + 0.05f, 0.25f, 1});
+      }
+    } else {
+      for (int k = 0; k < 16; ++k)
+        positions.push_back({-0.8f + 0.1f * float(k), 0.7f - 0.09f * float(k), 0.25f, 1});
+    }
+    for (int round = 0; round < 2; ++round) {
+      // The reading shader first, into a cleared target, so that the inputs hold real values; then the
+      // one that does not read, whose every covered pixel must be (255, 255, 255, 255).
+      color.clear({0, 0, 0, 0});
+      depth.clear(1.0f);
+      test::drawArrays(r, fb, state, bindShaders(vs, reads), positions);
+      int written = 0;
+      for (int y = 0; y < kS; ++y)
+        for (int x = 0; x < kS; ++x) written += color.read(x, y).w != 0.0f;
+      ASSERT_GT(written, 0) << what;
+      color.clear({0, 0, 0, 0});
+      test::drawArrays(r, fb, state, bindShaders(vs, undeclared), positions);
+      int covered = 0;
+      for (int y = 0; y < kS; ++y) {
+        for (int x = 0; x < kS; ++x) {
+          const Vec4f c = color.read(x, y);
+          if (c.x == 0.0f && c.y == 0.0f && c.z == 0.0f && c.w == 0.0f) continue;
+          ++covered;
+          ASSERT_EQ(c, Vec4f(1.0f)) << what << " pixel " << x << "," << y;
+        }
+      }
+      EXPECT_EQ(covered, written) << what;
+    }
+  }
+}
+
 // ---- derivatives -------------------------------------------------------------------
 
 struct DerivativeFs {

@@ -72,7 +72,9 @@ struct FlatColorVertexShader {
   }
 };
 
+// The workloads' fragment shaders read varyings only: none needs fragCoord computed.
 struct FlatColorFragmentShader {
+  static constexpr bool kReadsFragCoord = false;
   template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
     out.colors[0] = Vec4<F>(in.varyings[0], in.varyings[1], in.varyings[2], in.varyings[3]);
   }
@@ -166,6 +168,7 @@ struct PhongVertexShader {
 // operations are the same ones, but for the power of 32, taken by squaring (llvmpipe's pow is
 // its own approximation either way).
 struct PhongFragmentShader {
+  static constexpr bool kReadsFragCoord = false;
   Vec3f eye;    // world space
   Vec3f light;  // normalised, towards the light
   Vec3f base;
@@ -308,6 +311,7 @@ struct TexturedVertexShader {
 
 // The fragment colour is the filtered texel (glpeer's FS_TEX: texture(u_tex, v_uv)).
 struct TexturedFragmentShader {
+  static constexpr bool kReadsFragCoord = false;
   const Texture* texture = nullptr;
   Sampler sampler;
   template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {

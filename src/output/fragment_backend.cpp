@@ -33,6 +33,7 @@ FragmentBackend::FragmentBackend(const Framebuffer& fb, const PipelineState& sta
       maxDepth_(maxDepth),
       fast_(fast) {
   earlyTests_ = !shaders.table->mayDiscard && !shaders.table->writesDepth;
+  readsFragCoord_ = shaders.table->readsFragCoord;
   const DepthStencilTarget* ds = fb.depthStencil;
   stencilActive_ = ds && state.stencil.enable && hasStencil(ds->format());
   depthStencilActive_ = ds && (state.depth.testEnable || stencilActive_);
@@ -203,13 +204,14 @@ uint32_t FragmentBackend::testDepthQuad(int qx, int qy, FragmentLanes z, uint32_
 }
 
 void FragmentBackend::setFragCoord(int qx, int qy, FragmentInput<FragmentLanes>& in) const {
+  in.convention = state_.raster.convention;
+  if (!readsFragCoord_) return;
   const bool openGL = state_.raster.convention == Convention::OpenGL;
   for (int i = 0; i < 4; ++i) {
     in.fragCoord.x.set(i, float(qx + kLaneX[i]) + 0.5f);
     const float yImage = float(qy + kLaneY[i]) + 0.5f;
     in.fragCoord.y.set(i, openGL ? float(height_) - yImage : yImage);
   }
-  in.convention = state_.raster.convention;
 }
 
 void FragmentBackend::shadeQuad(int qx, int qy, uint32_t coverage, FragmentInput<FragmentLanes>& in,
@@ -222,7 +224,7 @@ void FragmentBackend::shadeQuad(int qx, int qy, uint32_t coverage, FragmentInput
       masks[i] = (coverage >> i) & 1u ? (1u << samples_) - 1u : 0u;
       for (int s = 0; s < samples_; ++s) sampleZ[i][s] = z[i];
     }
-    shadeQuadSamples(qx, qy, masks, in, sampleZ);
+    shadeQuadSamples(qx, qy, masks, in, z, sampleZ);
     return;
   }
   setFragCoord(qx, qy, in);

@@ -37,7 +37,8 @@ class alignas(64) FragmentBackend {
   // Shades the quad whose top-left pixel is (qx, qy) in image space. Bits 0..3
   // of `coverage` are the covered lanes (quad lane order); `in` holds the
   // interpolated inputs of all four lanes (helpers included) except fragCoord
-  // x/y, which this fills; `z` is the window depth per lane.
+  // x/y, which this fills where the shader reads fragCoord; `z` is the window
+  // depth per lane.
   void shadeQuad(int qx, int qy, uint32_t coverage, FragmentInput<FragmentLanes>& in, FragmentLanes z);
 
   // The fast path's wide step: N / 4 quads side by side (N = 8 or 16), quad q
@@ -49,13 +50,18 @@ class alignas(64) FragmentBackend {
 
   // Multisampled targets (samples() > 1): bits 0..samples-1 of sampleMasks[lane]
   // are the lane's covered samples and sampleZ[lane][s] their window depths
-  // (before the depth-range clamp). The shader runs once per pixel on `in`
+  // (before the depth-range clamp), zCentre the pixel centres' depth (the
+  // shader's fragCoord.z, and its depth output unless it writes one). The
+  // shader runs once per pixel on `in`
   // (interpolated at the pixel centre); depth, stencil, blending and the
   // colour writes run per covered sample. shadeQuad on such targets covers
   // all samples of a covered pixel (lines and points).
   int samples() const { return samples_; }
   void shadeQuadSamples(int qx, int qy, const uint32_t sampleMasks[4], FragmentInput<FragmentLanes>& in,
-                        const float sampleZ[4][kMaxSamples]);
+                        FragmentLanes zCentre, const float sampleZ[4][kMaxSamples]);
+  // Whether the shader reads FragmentInput::fragCoord (ShaderTable::readsFragCoord): where it does not,
+  // neither the rasterizers nor this back end compute it, and it stays NaN.
+  bool readsFragCoord() const { return readsFragCoord_; }
   template <int N> void shadeSpan(int qx, int qy, uint32_t coverage, FragmentInput<Float<N>>& in, Float<N> z);
   // shadeSpan, always inlined (fragment_backend_spans.hpp): for the loop over a whole block's spans.
   template <int N>
@@ -190,6 +196,7 @@ class alignas(64) FragmentBackend {
   bool spans_ = false;
   bool hierarchicalZ_ = false;
   bool earlyTests_ = true;
+  bool readsFragCoord_ = true;
   bool depthStencilActive_ = false;
   bool stencilActive_ = false;
   int colorTargets_ = 0;

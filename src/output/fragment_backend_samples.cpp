@@ -21,7 +21,7 @@ Vec4f laneOf(const Vec4<FragmentLanes>& v, int i) { return {v.x[i], v.y[i], v.z[
 }  // namespace
 
 void FragmentBackend::shadeQuadSamples(int qx, int qy, const uint32_t sampleMasks[4],
-                                       FragmentInput<FragmentLanes>& in,
+                                       FragmentInput<FragmentLanes>& in, FragmentLanes zCentre,
                                        const float sampleZ[4][kMaxSamples]) {
   setFragCoord(qx, qy, in);
   uint32_t live[4];
@@ -48,9 +48,8 @@ void FragmentBackend::shadeQuadSamples(int qx, int qy, const uint32_t sampleMask
   };
 
   // The pixel centre's depth feeds fragCoord.z (the shader's view of depth).
-  FragmentLanes zCentre = in.fragCoord.z;
   zCentre = simd::clamp(zCentre, FragmentLanes(minDepth_), FragmentLanes(maxDepth_));
-  in.fragCoord.z = zCentre;
+  if (readsFragCoord_) in.fragCoord.z = zCentre;
   if (earlyTests_) {
     test([&](int i, int s) { return clampDepth(sampleZ[i][s]); });
     pixels = livePixels();

@@ -15,10 +15,12 @@ inline void FragmentBackend::shadeSpanInline(int qx, int qy, uint32_t coverage, 
                                              Float<N> z) {
   using F = Float<N>;
   using L = span::Lanes<N>;
-  const bool openGL = state_.raster.convention == Convention::OpenGL;
-  in.fragCoord.x = F(float(qx) + 0.5f) + L::offsetX();
-  const F yImage = F(float(qy) + 0.5f) + L::offsetY();
-  in.fragCoord.y = openGL ? F(float(height_)) - yImage : yImage;
+  if (readsFragCoord_) {
+    const bool openGL = state_.raster.convention == Convention::OpenGL;
+    in.fragCoord.x = F(float(qx) + 0.5f) + L::offsetX();
+    const F yImage = F(float(qy) + 0.5f) + L::offsetY();
+    in.fragCoord.y = openGL ? F(float(height_)) - yImage : yImage;
+  }
   in.convention = state_.raster.convention;
   z = simd::clamp(z, F(minDepth_), F(maxDepth_));
 

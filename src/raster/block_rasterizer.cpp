@@ -334,6 +334,15 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
   FragmentInput<FragmentLanes>& in = scratch.in4;
   FragmentInput<Float<8>>& in8 = scratch.in8;
   FragmentInput<Float<16>>& in16 = scratch.in16;
+  // A shader that does not read fragCoord sees NaN there (its default), not what an earlier draw left.
+  if (backend.readsFragCoord()) {
+    scratch.fragCoordWritten = true;
+  } else if (scratch.fragCoordWritten) {
+    in = FragmentInput<FragmentLanes>{};
+    in8 = FragmentInput<Float<8>>{};
+    in16 = FragmentInput<Float<16>>{};
+    scratch.fragCoordWritten = false;
+  }
   in.frontFacing = in8.frontFacing = in16.frontFacing = t.frontFacing;
   in.primitiveId = in8.primitiveId = in16.primitiveId = info.primitiveId;
   const bool spans = laneWidth > 4 && backend.spans();
@@ -343,7 +352,8 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
   const std::optional<setup::VaryingGroups> ownGroups =
       info.groups ? std::nullopt
                   : std::optional<setup::VaryingGroups>(std::in_place, info.varyingCount, info.modes);
-  const setup::TriangleInterpolator interpolate(t, info.groups ? *info.groups : *ownGroups);
+  const setup::TriangleInterpolator interpolate(t, info.groups ? *info.groups : *ownGroups,
+                                                backend.readsFragCoord());
   // The flat varyings go into each width's inputs once, on its first use.
   bool flat4 = false, flat8 = false, flat16 = false;
   auto withFlat = [&](auto& input, bool& written) -> const setup::TriangleInterpolator& {

@@ -81,8 +81,10 @@ bool rasterizeLine(const LineContext& ctx, const float* a, const float* b, const
       }
     }
     const FragmentLanes z = s * FragmentLanes(p0.z) + t * FragmentLanes(p1.z);
-    in.fragCoord.z = z;
-    in.fragCoord.w = s * FragmentLanes(p0.invW) + t * FragmentLanes(p1.invW);
+    if (backend.readsFragCoord()) {
+      in.fragCoord.z = z;
+      in.fragCoord.w = s * FragmentLanes(p0.invW) + t * FragmentLanes(p1.invW);
+    }
     backend.shadeQuad(qx, qy, coverage, in, z);
   }
   return true;
@@ -106,8 +108,10 @@ bool rasterizePoint(const PointContext& ctx, const float* v, const Interpolation
     in.varyings[k] = FragmentLanes(info.modes[k] == Interpolation::Flat ? info.flat[k] : v[4 + k]);
   }
   const FragmentLanes z(p.z);
-  in.fragCoord.z = z;
-  in.fragCoord.w = FragmentLanes(p.invW);
+  if (backend.readsFragCoord()) {
+    in.fragCoord.z = z;
+    in.fragCoord.w = FragmentLanes(p.invW);
+  }
   for (int qy = y0 & ~1; qy < y1; qy += 2) {
     for (int qx = x0 & ~1; qx < x1; qx += 2) {
       uint32_t coverage = 0;

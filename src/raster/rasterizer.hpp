@@ -49,6 +49,7 @@ struct BlockRasterScratch {
   FragmentInput<Float<16>> in16;
   SpanOffsets<8> offsets8;
   SpanOffsets<16> offsets16;
+  bool fragCoordWritten = false;  // the inputs' fragCoord holds values (else its NaN default)
 };
 
 // The fast path for the part of `t` inside `tile` (a kTileSize-aligned tile):

@@ -43,8 +43,9 @@ void rasterizeTriangleSamples(const setup::TriangleSetup& t, const Interpolation
       }
       if (!(masks[0] | masks[1] | masks[2] | masks[3])) continue;
       FragmentLanes z;
-      setup::interpolateTriangle(t, l, info.varyingCount, info.modes, info.flat, in, z);
-      backend.shadeQuadSamples(qx, qy, masks, in, sampleZ);
+      setup::interpolateTriangle(t, l, info.varyingCount, info.modes, info.flat, backend.readsFragCoord(), in,
+                                 z);
+      backend.shadeQuadSamples(qx, qy, masks, in, z, sampleZ);
     }
   }
 }
@@ -79,7 +80,8 @@ void rasterizeTriangle(const setup::TriangleSetup& t, const InterpolationInfo& i
       }
       if (!coverage) continue;
       FragmentLanes z;
-      setup::interpolateTriangle(t, l, info.varyingCount, info.modes, info.flat, in, z);
+      setup::interpolateTriangle(t, l, info.varyingCount, info.modes, info.flat, backend.readsFragCoord(), in,
+                                 z);
       backend.shadeQuad(qx, qy, coverage, in, z);
     }
   }

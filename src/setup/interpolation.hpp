@@ -46,8 +46,9 @@ struct VaryingGroups {
 class TriangleInterpolator {
  public:
   // The depth steps from vertex 0 are taken once here, not per pixel: the same float subtractions.
-  TriangleInterpolator(const TriangleSetup& t, const VaryingGroups& groups)
-      : t_(t), g_(groups), dz1_(t.z[1] - t.z[0]), dz2_(t.z[2] - t.z[0]) {}
+  // fragCoord: whether to write fragCoord.z and w (the shader reads fragCoord).
+  TriangleInterpolator(const TriangleSetup& t, const VaryingGroups& groups, bool fragCoord)
+      : t_(t), g_(groups), dz1_(t.z[1] - t.z[0]), dz2_(t.z[2] - t.z[0]), fragCoord_(fragCoord) {}
 
   // The flat varyings: the provoking vertex's values.
   template <class F> void writeFlat(const float* flat, FragmentInput<F>& in) const {
@@ -79,23 +80,27 @@ class TriangleInterpolator {
     // Relative to vertex 0, so that a triangle of constant depth gets exactly
     // that depth (the three weights do not sum to exactly 1 in float).
     z = F(t.z[0]) + b1 * F(dz1_) + b2 * F(dz2_) + F(t.depthBias);  // = depthAt per lane
-    in.fragCoord.z = z;
-    in.fragCoord.w = sum * invArea;
+    if (fragCoord_) {
+      in.fragCoord.z = z;
+      in.fragCoord.w = sum * invArea;
+    }
   }
 
  private:
   const TriangleSetup& t_;
   const VaryingGroups& g_;
   float dz1_, dz2_;  // z[1] - z[0], z[2] - z[0]
+  bool fragCoord_;
 };
 
-// The interpolated inputs, window depth and fragCoord.z/w of the lanes whose
-// edge values are l, all at once (the reference path, one quad at a time).
+// The interpolated inputs, window depth and (where `fragCoord`) fragCoord.z/w of
+// the lanes whose edge values are l, all at once (the reference path, one quad
+// at a time).
 template <class F>
 void interpolateTriangle(const TriangleSetup& t, const F l[3], int varyingCount, const Interpolation* modes,
-                         const float* flat, FragmentInput<F>& in, F& z) {
+                         const float* flat, bool fragCoord, FragmentInput<F>& in, F& z) {
   const VaryingGroups groups(varyingCount, modes);
-  const TriangleInterpolator interpolator(t, groups);
+  const TriangleInterpolator interpolator(t, groups, fragCoord);
   interpolator.writeFlat(flat, in);
   interpolator(l, in, z);
 }

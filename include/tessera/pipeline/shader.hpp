@@ -8,7 +8,10 @@
 //     template <class F> void operator()(const FragmentInput<F>&, FragmentOutput<F>&) const;
 // and optionally `kColorOutputs` (default 1), `kMayDiscard` and `kWritesDepth`
 // (default false; a shader that discards or writes depth must say so, since
-// that moves the depth test after shading).
+// that moves the depth test after shading), and `kReadsFragCoord` (default
+// true; a shader that never reads FragmentInput::fragCoord may say false, and
+// the pipeline then does not compute it: such a shader that reads it anyway
+// sees NaN in every component and lane, on every path).
 //
 // F is simd::Float<N>: the pipeline runs each shader on N invocations at once,
 // with lanes that are inactive (outside the primitive, or 2x2-quad helpers)
@@ -17,6 +20,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 
 #include <tessera/core/limits.hpp>
@@ -49,7 +53,9 @@ template <class F> struct FragmentInput {
   std::array<F, kMaxVaryings> varyings;
   // Window coordinates of the pixel centre in the draw's convention (OpenGL:
   // y up from the bottom), z the window depth, w = 1 / clip w.
-  Vec4<F> fragCoord;
+  // NaN until the pipeline writes it (not at all for a shader whose
+  // kReadsFragCoord is false).
+  Vec4<F> fragCoord = Vec4<F>(F(std::numeric_limits<float>::quiet_NaN()));
   Vec2<F> pointCoord;  // points: (0, 0) top-left .. (1, 1) bottom-right of the point
   bool frontFacing = true;
   uint32_t primitiveId = 0;
@@ -99,6 +105,7 @@ struct ShaderTable {
   int colorOutputs;
   bool mayDiscard;
   bool writesDepth;
+  bool readsFragCoord = true;
 };
 
 namespace detail {
@@ -121,6 +128,10 @@ template <class FS> constexpr bool writesDepthOf() {
   if constexpr (requires { FS::kWritesDepth; }) return FS::kWritesDepth;
   return false;
 }
+template <class FS> constexpr bool readsFragCoordOf() {
+  if constexpr (requires { FS::kReadsFragCoord; }) return FS::kReadsFragCoord;
+  return true;
+}
 
 template <class VS, class FS> struct ShaderTableFor {
   static_assert(VS::kVaryingCount >= 0 && VS::kVaryingCount <= kMaxVaryings, "too many varyings");
@@ -134,10 +145,10 @@ template <class VS, class FS> struct ShaderTableFor {
   static void fragment(const void* s, const FragmentInput<Float<N>>& in, FragmentOutput<Float<N>>& out) {
     (*static_cast<const FS*>(s))(in, out);
   }
-  static constexpr ShaderTable kTable{&vertexN<1>,           &vertexN<8>,          &fragment<4>,
-                                      &fragment<8>,          &fragment<16>,        VS::kVaryingCount,
-                                      interpolationOf<VS>(), colorOutputsOf<FS>(), mayDiscardOf<FS>(),
-                                      writesDepthOf<FS>()};
+  static constexpr ShaderTable kTable{&vertexN<1>,           &vertexN<8>,           &fragment<4>,
+                                      &fragment<8>,          &fragment<16>,         VS::kVaryingCount,
+                                      interpolationOf<VS>(), colorOutputsOf<FS>(),  mayDiscardOf<FS>(),
+                                      writesDepthOf<FS>(),   readsFragCoordOf<FS>()};
 };
 }  // namespace detail
 
