@@ -227,10 +227,12 @@ struct GouraudVs {
 };
 
 // ---- fragment shaders ---------------------------------------------------------------------------------
+// None reads fragCoord (kReadsFragCoord): the pipeline need not compute it.
 
 // The glTF metallic-roughness material per pixel. kDiscard: alphaMode MASK.
 template <bool kDiscard> struct PbrFs {
   static constexpr bool kMayDiscard = kDiscard;
+  static constexpr bool kReadsFragCoord = false;
   const FrameUniforms* frame;
   const DrawUniforms* draw;
 
@@ -312,6 +314,7 @@ ClassicSurface<F> classicSurface(const DrawUniforms& d, const FragmentInput<F>& 
 // The fixed-function model per pixel: Phong shading (interpolated normals) or flat (face normals).
 template <bool kDiscard> struct ClassicFs {
   static constexpr bool kMayDiscard = kDiscard;
+  static constexpr bool kReadsFragCoord = false;
   const FrameUniforms* frame;
   const DrawUniforms* draw;
 
@@ -345,6 +348,7 @@ template <bool kDiscard> struct ClassicFs {
 // GL_SEPARATE_SPECULAR_COLOR).
 template <bool kDiscard> struct GouraudFs {
   static constexpr bool kMayDiscard = kDiscard;
+  static constexpr bool kReadsFragCoord = false;
   const FrameUniforms* frame;
   const DrawUniforms* draw;
 
