@@ -759,6 +759,14 @@ template <class F> struct Rgba8Words {
   static Result pick(MaskT<F> m, const Result& a, const Result& b) { return simd::select(m, a, b); }
 };
 
+// The lambda at or below which a lookup magnifies (section 8.14.3): 0.5 for a linear magnification
+// filter over a nearest, mipmapped minification, else 0.
+inline float magnificationLimit(const Sampler& smp) {
+  const bool halfC =
+      smp.magFilter == Filter::Linear && smp.minFilter == Filter::Nearest && smp.mipFilter != MipFilter::None;
+  return halfC ? 0.5f : 0.0f;
+}
+
 // Magnification / minification and mip level selection (sections 8.14.3, 8.15, 8.16) at a final
 // (biased, clamped) lambda per lane; filterAt(filter, level) is one lookup in a level per lane. Each path
 // runs only when some lane needs it; a lane's result is the same whichever paths its neighbours needed.
@@ -768,9 +776,7 @@ template <class Lookup, class F, class FilterAt>
                                                                    const FilterAt& filterAt) {
   using Result = typename Lookup::Result;
   const int q = tex.levels() - 1;
-  const bool halfC =
-      smp.magFilter == Filter::Linear && smp.minFilter == Filter::Nearest && smp.mipFilter != MipFilter::None;
-  const MaskT<F> mag = lambda <= F(halfC ? 0.5f : 0.0f);
+  const MaskT<F> mag = lambda <= F(magnificationLimit(smp));
   const IntT<F> base(0);
   Result magnified{}, minified{};
   if (simd::any(mag)) magnified = filterAt(smp.magFilter, base);
@@ -839,14 +845,15 @@ template <class F>
   const int q = tex.levels() - 1;
   if (tex.format() != TextureFormat::RGBA8_UNorm || smp.mipFilter != MipFilter::Linear || q == 0)
     return false;
-  const bool halfC = smp.magFilter == Filter::Linear && smp.minFilter == Filter::Nearest;
   const F fl = simd::floor(lambda);
   const float first = levelGuess >= 0 ? float(levelGuess) : get(fl, 0);
   const int layer0 = get(layer, 0);
-  if (!simd::all(mAnd(lambda > F(halfC ? 0.5f : 0.0f), lambda < F(float(q)))) || !simd::all(fl == F(first)) ||
-      !simd::all(layer == IntT<F>(layer0))) {
+  if (!simd::all(mAnd(lambda > F(magnificationLimit(smp)), lambda < F(float(q)))) ||
+      !simd::all(fl == F(first)) || !simd::all(layer == IntT<F>(layer0))) {
     return false;
   }
+  // The guess itself addresses the levels, not a conversion of it on the loads' path; without one,
+  // lane 0's floor, converted only once the checks have put it in [0, q).
   const int d1 = levelGuess >= 0 ? levelGuess : int(first);
   Rgba8Level<F> lv1, lv2;
   if (!lv1.init(tex, smp, d1, layer0) || !lv2.init(tex, smp, d1 + 1, layer0)) return false;
@@ -887,8 +894,7 @@ inline int guessLevel(const Sampler& smp, float rho2, int dims) {
   uint32_t bits;
   std::memcpy(&bits, &rho2, sizeof bits);
   const float e = float(int((bits >> 23) & 0xffu) - 127);
-  const float bias = std::clamp(smp.lodBias, -kMaxLodBias, kMaxLodBias);
-  const float lambda = std::clamp((dims == 1 ? e : 0.5f * e) + bias, smp.minLod, smp.maxLod);
+  const float lambda = finalLambda(smp, dims == 1 ? e : 0.5f * e);
   return int(std::clamp(std::floor(lambda), -1.0f, 64.0f));
 }
 

@@ -20,7 +20,6 @@
 
 #include <bit>
 #include <cstdint>
-#include <type_traits>
 
 #include <tessera/simd/lanes.hpp>
 
@@ -96,33 +95,30 @@ template <int N>
   }
 }
 
+// Whether lerps of the lane type I use mulhrs (a plain int32 never does).
+template <class I> inline constexpr bool kMulhrsLerps = false;
+template <int N> inline constexpr bool kMulhrsLerps<simd::Int<N>> = kHasMulhrs<N>;
+
 // ---- lerps of packed RGBA8 words --------------------------------------------------------------------------
 // The weights of one lerp, w / 256 for the second operand, in both fields of a word: 128 w for the
 // rounding high multiply, else (256 - w) and w.
 template <class I> struct Unorm8Weight {
-  I first, second;
+  I first, second;  // first is unused with mulhrs
   [[gnu::always_inline]] explicit Unorm8Weight(const I& w) {
-    if constexpr (kMulhrs) {
+    if constexpr (kMulhrsLerps<I>) {
       second = bothFields(w << 7);
     } else {
       first = bothFields(I(256) - w);
       second = bothFields(w);
     }
   }
-  static constexpr bool kMulhrs = [] {
-    if constexpr (std::is_same_v<I, int32_t>) {
-      return false;
-    } else {
-      return kHasMulhrs<I::kLanes>;
-    }
-  }();
 };
 
 // Per field: (a (256 - w) + b w + 128) >> 8 with the weights k of w.
 template <int N>
 [[gnu::always_inline]] inline simd::Int<N> lerpFields(const simd::Int<N>& a, const simd::Int<N>& b,
                                                       const Unorm8Weight<simd::Int<N>>& k) {
-  if constexpr (Unorm8Weight<simd::Int<N>>::kMulhrs) {
+  if constexpr (kMulhrsLerps<simd::Int<N>>) {
     return fromFields<N>(asFields<N>(a) + mulhrs<N>(asFields<N>(b) - asFields<N>(a), asFields<N>(k.second)));
   } else {
     const Fields16<N> sum =
