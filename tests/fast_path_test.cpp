@@ -478,8 +478,10 @@ Frame renderWorkload(const std::string& id, const Config& c) {
   bench::WorkloadOptions options;
   options.width = 320;
   options.height = 180;
-  options.stacks = 64;
-  options.slices = 128;
+  // W4: 65,536 triangles, four windows of the parallel front end (and more batches), so that the
+  // comparisons cross their boundaries.
+  options.stacks = 128;
+  options.slices = 256;
   auto w = bench::makeWorkload(id, options);
   EXPECT_TRUE(w) << id;
   w->setThreads(c.threads);
@@ -612,7 +614,7 @@ TEST(FastPath, TrianglesHiddenFromWholeTilesAreCountedAsTheirBlocksWouldBe) {
 // Auto renders in tile memory where a tile's targets wait for their clear
 // (W3's two planes cover each tile once; W4's first batch) or its triangles
 // cover it about twice over (W1's 16 full-screen quads), in place where
-// neither holds (W4's later batches of 4096 small triangles, drawn over the
+// neither holds (W4's later batches of small triangles, drawn over the
 // first).
 TEST(FastPath, AutoTileMemoryFollowsPendingClearsAndHowMuchOfATileTheTrianglesCover) {
   const Frame w1 = renderWorkload("W1", {RenderPath::Fast, 16, 2});

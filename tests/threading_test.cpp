@@ -102,8 +102,10 @@ Frame renderWorkload(const std::string& id, int threads) {
   bench::WorkloadOptions options;
   options.width = 320;
   options.height = 180;
-  options.stacks = 64;
-  options.slices = 128;
+  // W4: 65,536 triangles, four windows of the parallel front end (and more batches), so that the
+  // comparisons cross their boundaries.
+  options.stacks = 128;
+  options.slices = 256;
   auto w = bench::makeWorkload(id, options);
   EXPECT_TRUE(w) << id;
   w->setThreads(threads);

@@ -86,13 +86,19 @@ struct PendingTriangle {
 };
 
 // One part's set-up triangles, in order. Grows and is kept; elements are
-// reused rather than value-initialised again.
+// reused rather than value-initialised again. It grows one element at a time
+// (the vector's capacity still doubles): a larger step would value-initialise,
+// and so make resident, elements that no window fills (a BinnedTriangle is
+// over 600 bytes).
 class SetupPart {
  public:
   BinnedTriangle& next() {
-    if (size_ == items_.size()) items_.resize(items_.size() * 2 + 256);
+    if (size_ == items_.size()) items_.emplace_back();
     return items_[size_];
   }
+  // Room for n triangles before the first is set up, so that the vector does not grow by copying (the
+  // copies' old storage would stay resident); it stays untouched until used.
+  void reserve(size_t n) { items_.reserve(n); }
   void commit() { ++size_; }
   void clear() { size_ = 0; }
   size_t size() const { return size_; }
@@ -107,7 +113,7 @@ class SetupPart {
 // allocating (and page-faulting in) tens of megabytes each time.
 struct DrawScratch {
   std::vector<float> shaded;                       // post-transform vertices, ClipVertex layout, by slot
-  std::vector<uint32_t> codes;                     // per slot: outside code, clip code (geometry/clipper.hpp)
+  std::vector<uint16_t> codes;                     // per slot: outside code, clip code (geometry/clipper.hpp)
   std::vector<uint8_t> state;                      // per slot: kUnused, kNeeded, kShaded
   std::vector<BinnedTriangle> batch;               // kTriangleBatch triangles for the tiles
   std::vector<std::vector<uint32_t>> bins;         // per tile: indices into batch, in submission order
@@ -121,12 +127,18 @@ struct DrawScratch {
 namespace {
 
 enum : uint8_t { kUnused = 0, kNeeded = 1, kShaded = 2 };
+// A vertex's two clip codes in 16 bits each: every plane has a bit, and W4's 525,825 vertices keep
+// 2 MB less than in 32 bits.
+static_assert(geometry::kPlaneCount <= 16, "clip codes are stored as uint16_t");
 
 // What one thread writes all the time (its counters, its hierarchical-Z
 // bounds), a cache line apart from the next thread's: neighbours in a plain
 // vector would share the line at their boundary and pass it back and forth.
 template <class T> struct alignas(64) PerThread { T value{}; };
-constexpr size_t kSetupWindow = 4096;    // triangles the parallel front end sets up at once
+// Triangles the parallel front end sets up at once. Each window ends in two rounds of the pool (its
+// parts, then the tiles of its batch), whose joins leave a thread waiting: 16384 gave W4 (a million
+// triangles) 0.92x-0.95x the time of 4096 at two threads, 65536 no more than 16384.
+constexpr size_t kSetupWindow = 16384;
 constexpr uint32_t kSetupParts = 16;     // in this many parts (any thread count gives the same result)
 constexpr uint32_t kVertexChunk = 2048;  // vertices per parallel vertex-shading task
 constexpr uint32_t kIndexChunk = 65536;  // indices per parallel marking task
@@ -389,8 +401,8 @@ class DrawContext {
       for (int k = 0; k < layout_.clipDistanceCount; ++k)
         out[layout_.clipDistanceOffset() + k] = o.clipDistances[size_t(k)][i];
       out[layout_.pointSizeOffset()] = o.pointSize[i];
-      scratch_.codes[size_t(slots[i]) * 2] = planes_.outsideCode(out);
-      scratch_.codes[size_t(slots[i]) * 2 + 1] = planes_.clipCode(out);
+      scratch_.codes[size_t(slots[i]) * 2] = uint16_t(planes_.outsideCode(out));
+      scratch_.codes[size_t(slots[i]) * 2 + 1] = uint16_t(planes_.clipCode(out));
     }
   }
 
@@ -432,8 +444,8 @@ class DrawContext {
       out[layout_.clipDistanceOffset() + k] = o.clipDistances[size_t(k)][0];
     }
     out[layout_.pointSizeOffset()] = o.pointSize[0];
-    scratch_.codes[slot * 2] = planes_.outsideCode(out);
-    scratch_.codes[slot * 2 + 1] = planes_.clipCode(out);
+    scratch_.codes[slot * 2] = uint16_t(planes_.outsideCode(out));
+    scratch_.codes[slot * 2 + 1] = uint16_t(planes_.clipCode(out));
   }
 
   void runSegment(uint32_t begin, uint32_t count) {
@@ -479,11 +491,11 @@ class DrawContext {
   // From the vertices' clip codes: whether the frustum rejects the triangle
   // (all three outside one plane), and the planes it must be clipped against.
   template <class Slot> bool rejectedByFrustum(const Slot slot[3]) const {
-    const uint32_t* c = scratch_.codes.data();
+    const uint16_t* c = scratch_.codes.data();
     return (c[slot[0] * 2] & c[slot[1] * 2] & c[slot[2] * 2]) != 0;
   }
   template <class Slot> uint32_t planesToClip(const Slot slot[3]) const {
-    const uint32_t* c = scratch_.codes.data();
+    const uint16_t* c = scratch_.codes.data();
     return c[slot[0] * 2 + 1] | c[slot[1] * 2 + 1] | c[slot[2] * 2 + 1];
   }
   // Only a degenerate cut can leave w <= 0 after clipping: nothing to draw.
@@ -622,6 +634,7 @@ class DrawContext {
     auto setUpPart = [&](uint32_t part, int) {
       SetupPart& out = scratch_.parts[part];
       out.clear();
+      out.reserve(per);  // a triangle per triangle, more only where clipping cuts one into several
       PipelineStats& stats = partStats[part].value;
       TriangleSink sink{*this, stats, &out};
       const size_t end = std::min(n, (part + 1) * per);
