@@ -19,25 +19,6 @@ float ClipPlanes::distance(int plane, const float* v, bool guard) const {
 }
 
 namespace {
-// distance() for the six frustum planes, spelt out: called for every shaded
-// vertex twice, a call and a switch per plane cost more than the planes.
-uint32_t codeFor(const ClipPlanes& cp, const float* v, bool guard) {
-  const float x = v[0], y = v[1], z = v[2], w = v[3];
-  const float gx = guard ? cp.guardX : 1.0f, gy = guard ? cp.guardY : 1.0f;
-  // `!(d >= 0)` so that NaN counts as outside.
-  uint32_t code = uint32_t(!(gx * w + x >= 0.0f)) | uint32_t(!(gx * w - x >= 0.0f)) << 1 |
-                  uint32_t(!(gy * w + y >= 0.0f)) << 2 | uint32_t(!(gy * w - y >= 0.0f)) << 3;
-  if (cp.clipDepth) {
-    code |= uint32_t(!((cp.zeroToOneDepth ? z : z + w) >= 0.0f)) << 4;
-    code |= uint32_t(!(w - z >= 0.0f)) << 5;
-  }
-  for (uint32_t m = cp.userMask; m != 0; m &= m - 1) {
-    const int i = __builtin_ctz(m);
-    code |= uint32_t(!(v[cp.clipDistanceOffset + i] >= 0.0f)) << (6 + i);
-  }
-  return code;
-}
-
 // The point where the edge from `in` (inside, distance dIn >= 0) to `out`
 // (outside, dOut < 0) crosses the plane.
 void intersect(const ClipPlanes& cp, const ClipVertex& in, float dIn, const ClipVertex& out, float dOut,
@@ -47,8 +28,12 @@ void intersect(const ClipPlanes& cp, const ClipVertex& in, float dIn, const Clip
 }
 }  // namespace
 
-uint32_t ClipPlanes::outsideCode(const float* v) const { return codeFor(*this, v, false); }
-uint32_t ClipPlanes::clipCode(const float* v) const { return codeFor(*this, v, true); }
+uint32_t ClipPlanes::outsideCode(const float* v) const {
+  return detail::planeCode<float, uint32_t>(*this, v[0], v[1], v[2], v[3], v + clipDistanceOffset, false);
+}
+uint32_t ClipPlanes::clipCode(const float* v) const {
+  return detail::planeCode<float, uint32_t>(*this, v[0], v[1], v[2], v[3], v + clipDistanceOffset, true);
+}
 
 int clipPolygon(const ClipPlanes& cp, uint32_t planes, ClipVertex* poly, int n, ClipVertex* scratch) {
   ClipVertex* src = poly;

@@ -13,6 +13,9 @@
 
 #include <cstdint>
 
+#include <tessera/math/vec.hpp>
+#include <tessera/simd/lanes.hpp>
+
 #include "geometry/clip_vertex.hpp"
 
 namespace tessera::geometry {
@@ -34,7 +37,45 @@ struct ClipPlanes {
   uint32_t outsideCode(const float* v) const;
   // Bit p set when v is outside plane p of the clipping volume (guard band).
   uint32_t clipCode(const float* v) const;
+  // Both, lane by lane, for N vertices at once (clip position p, clip distances d): the same
+  // comparisons per lane as the one-vertex forms.
+  template <int N> simd::Int<N> outsideCodes(const Vec4<Float<N>>& p, const Float<N>* d) const;
+  template <int N> simd::Int<N> clipCodes(const Vec4<Float<N>>& p, const Float<N>* d) const;
 };
+
+namespace detail {
+inline uint32_t bitIf(bool m, int p) { return uint32_t(m) << p; }
+template <int N> simd::Int<N> bitIf(simd::Mask<N> m, int p) {
+  return simd::select(m, simd::Int<N>(int32_t(1) << p), simd::Int<N>(0));
+}
+
+// The code of outsideCode (guard false) or clipCode (guard true), lane-generic: F is float or
+// Float<N>, I uint32_t or Int<N>; d[i] is clip distance i. The six frustum planes are spelt out (every
+// shaded vertex needs two codes; a call and a switch per plane would cost more than the planes), and
+// `!(distance >= 0)` counts NaN as outside.
+template <class F, class I>
+I planeCode(const ClipPlanes& cp, const F& x, const F& y, const F& z, const F& w, const F* d, bool guard) {
+  const F gx(guard ? cp.guardX : 1.0f), gy(guard ? cp.guardY : 1.0f), zero(0.0f);
+  I code = bitIf(!(gx * w + x >= zero), 0) | bitIf(!(gx * w - x >= zero), 1) |
+           bitIf(!(gy * w + y >= zero), 2) | bitIf(!(gy * w - y >= zero), 3);
+  if (cp.clipDepth) {
+    code = code | bitIf(!((cp.zeroToOneDepth ? z : z + w) >= zero), 4);
+    code = code | bitIf(!(w - z >= zero), 5);
+  }
+  for (uint32_t m = cp.userMask; m != 0; m &= m - 1) {
+    const int i = __builtin_ctz(m);
+    code = code | bitIf(!(d[i] >= zero), 6 + i);
+  }
+  return code;
+}
+}  // namespace detail
+
+template <int N> simd::Int<N> ClipPlanes::outsideCodes(const Vec4<Float<N>>& p, const Float<N>* d) const {
+  return detail::planeCode<Float<N>, simd::Int<N>>(*this, p.x, p.y, p.z, p.w, d, false);
+}
+template <int N> simd::Int<N> ClipPlanes::clipCodes(const Vec4<Float<N>>& p, const Float<N>* d) const {
+  return detail::planeCode<Float<N>, simd::Int<N>>(*this, p.x, p.y, p.z, p.w, d, true);
+}
 
 // Clips the convex polygon poly[0..n) against the planes in `planes` (clip
 // codes), using scratch of the same capacity. Returns the new vertex count

@@ -128,8 +128,11 @@ namespace {
 
 enum : uint8_t { kUnused = 0, kNeeded = 1, kShaded = 2 };
 // A vertex's two clip codes in 16 bits each: every plane has a bit, and W4's 525,825 vertices keep
-// 2 MB less than in 32 bits.
-static_assert(geometry::kPlaneCount <= 16, "clip codes are stored as uint16_t");
+// 2 MB less than in 32 bits. The stored outside code also has kNotFinite where the vertex's position
+// is not finite, so that assembly finds invalid triangles in the codes it reads anyway.
+constexpr uint16_t kPlaneBits = uint16_t((1u << geometry::kPlaneCount) - 1u);
+constexpr uint16_t kNotFinite = uint16_t(1u << geometry::kPlaneCount);
+static_assert(geometry::kPlaneCount + 1 <= 16, "clip codes and the finiteness flag are stored as uint16_t");
 
 // What one thread writes all the time (its counters, its hierarchical-Z
 // bounds), a cache line apart from the next thread's: neighbours in a plain
@@ -401,8 +404,21 @@ class DrawContext {
       for (int k = 0; k < layout_.clipDistanceCount; ++k)
         out[layout_.clipDistanceOffset() + k] = o.clipDistances[size_t(k)][i];
       out[layout_.pointSizeOffset()] = o.pointSize[i];
-      scratch_.codes[size_t(slots[i]) * 2] = uint16_t(planes_.outsideCode(out));
-      scratch_.codes[size_t(slots[i]) * 2 + 1] = uint16_t(planes_.clipCode(out));
+    }
+    storeCodes(o, slots, count);
+  }
+
+  // The clip codes of the shaded vertices o (lanes 0..count - 1) into slots[i], computed on all the
+  // lanes at once from the values just stored.
+  template <int N> void storeCodes(const VertexOutput<Float<N>>& o, const uint32_t* slots, int count) const {
+    const Vec4<Float<N>>& p = o.position;
+    const simd::Int<N> outside = planes_.outsideCodes(p, o.clipDistances.data());
+    const simd::Int<N> clip = planes_.clipCodes(p, o.clipDistances.data());
+    const auto finite = simd::isFinite(p.x) & simd::isFinite(p.y) & simd::isFinite(p.z) & simd::isFinite(p.w);
+    const simd::Int<N> flagged = outside | simd::select(finite, simd::Int<N>(0), simd::Int<N>(kNotFinite));
+    for (int i = 0; i < count; ++i) {
+      scratch_.codes[size_t(slots[i]) * 2] = uint16_t(flagged[i]);
+      scratch_.codes[size_t(slots[i]) * 2 + 1] = uint16_t(clip[i]);
     }
   }
 
@@ -444,8 +460,8 @@ class DrawContext {
       out[layout_.clipDistanceOffset() + k] = o.clipDistances[size_t(k)][0];
     }
     out[layout_.pointSizeOffset()] = o.pointSize[0];
-    scratch_.codes[slot * 2] = uint16_t(planes_.outsideCode(out));
-    scratch_.codes[slot * 2 + 1] = uint16_t(planes_.clipCode(out));
+    const uint32_t slots[1] = {uint32_t(slot)};
+    storeCodes(o, slots, 1);
   }
 
   void runSegment(uint32_t begin, uint32_t count) {
@@ -492,7 +508,7 @@ class DrawContext {
   // (all three outside one plane), and the planes it must be clipped against.
   template <class Slot> bool rejectedByFrustum(const Slot slot[3]) const {
     const uint16_t* c = scratch_.codes.data();
-    return (c[slot[0] * 2] & c[slot[1] * 2] & c[slot[2] * 2]) != 0;
+    return (c[slot[0] * 2] & c[slot[1] * 2] & c[slot[2] * 2] & kPlaneBits) != 0;
   }
   template <class Slot> uint32_t planesToClip(const Slot slot[3]) const {
     const uint16_t* c = scratch_.codes.data();
@@ -597,7 +613,6 @@ class DrawContext {
     setUpPending();  // earlier segments' triangles go first
     const uint32_t triangles = count / 3;
     const int provoking = provoking_ == ProvokingVertex::First ? 0 : 2;
-    const size_t stride = size_t(layout_.floatCount);
     for (uint32_t t0 = 0; t0 < triangles; t0 += uint32_t(kSetupWindow)) {
       const uint32_t n = std::min(uint32_t(kSetupWindow), triangles - t0);
       const uint32_t firstId = primitiveId_;
@@ -609,11 +624,11 @@ class DrawContext {
         p.primitiveId = firstId + uint32_t(i);
         ++stats.primitivesAssembled;
         stats.verticesReferenced += 3;
-        for (int k = 0; k < 3; ++k) {
-          if (!finitePosition(scratch_.shaded.data() + size_t(p.slot[k]) * stride)) {
-            ++stats.primitivesInvalid;
-            return false;
-          }
+        // finitePosition of the three, from the flags shadeVertices stored with the codes.
+        const uint16_t* c = scratch_.codes.data();
+        if ((c[size_t(p.slot[0]) * 2] | c[size_t(p.slot[1]) * 2] | c[size_t(p.slot[2]) * 2]) & kNotFinite) {
+          ++stats.primitivesInvalid;
+          return false;
         }
         return true;
       });

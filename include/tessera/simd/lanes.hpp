@@ -327,6 +327,8 @@ inline float trunc(float a) { return std::trunc(a); }
 
 template <int N> Mask<N> isNan(Float<N> a) { return a != a; }
 inline bool isNan(float a) { return a != a; }
+// Neither infinite nor NaN (std::isfinite per lane).
+template <int N> Mask<N> isFinite(Float<N> a) { return abs(a) <= Float<N>(3.40282347e+38f); }
 
 // Conversions. toInt truncates toward zero; values outside int32 are undefined
 // in C++, so callers clamp first.
