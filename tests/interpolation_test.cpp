@@ -406,6 +406,69 @@ TEST(FragCoordDeclaration, AShaderThatDoesNotReadItSeesNaNEverywhere) {
   }
 }
 
+// ---- FragmentOutput::depth on entry ---------------------------------------------------
+
+// Red 1 where out.depth starts NaN, else green the depth it starts at.
+struct DepthOnEntryFs {
+  static constexpr bool kReadsFragCoord = false;
+  template <class F> void operator()(const FragmentInput<F>&, FragmentOutput<F>& out) const {
+    const F one(1.0f), zero(0.0f);
+    const auto nan = simd::isNan(out.depth);
+    out.colors[0] = Vec4<F>(simd::select(nan, one, zero), simd::select(nan, zero, out.depth), zero, one);
+  }
+};
+
+// A draw that reads no depth (no depth or stencil test, kWritesDepth and kReadsFragCoord false) and has
+// no varying to interpolate: the fast path's spans interpolate nothing, and on every path the shader's
+// out.depth starts NaN. With the depth test on, it starts at the fragment's window depth everywhere.
+TEST(DepthOnEntry, IsTheFragmentsWhereTheDrawReadsDepthElseNaNOnEveryPath) {
+  struct Setup {
+    RenderPath path;
+    int lanes, threads, samples;
+  };
+  const Setup setups[] = {
+      {RenderPath::Reference, 4, 1, 1}, {RenderPath::Fast, 8, 1, 1},      {RenderPath::Fast, 16, 2, 1},
+      {RenderPath::Fast, 16, 1, 4},     {RenderPath::Reference, 4, 1, 4},
+  };
+  constexpr int kS = 40;
+  for (const Setup& s : setups) {
+    for (const bool depthTest : {false, true}) {
+      const std::string what = std::string(s.path == RenderPath::Fast ? "fast" : "reference") + " lanes " +
+                               std::to_string(s.lanes) + " samples " + std::to_string(s.samples) +
+                               (depthTest ? " depth test" : " no depth test");
+      ColorTarget color(kS, kS, ColorFormat::RGBA8_UNorm, s.samples);
+      DepthStencilTarget depth(kS, kS, DepthFormat::D32_Float, s.samples);
+      Framebuffer fb{{&color}, &depth};
+      PipelineState state;
+      state.depth.testEnable = depthTest;
+      state.depth.compare = CompareOp::Always;
+      Renderer r(s.threads);
+      r.setPath(s.path);
+      r.setLaneWidth(s.lanes);
+      test::PassThroughVs<0> vs;
+      DepthOnEntryFs fs;
+      // Clip z 0.25: window depth (0.25 + 1) / 2 = 0.625 (OpenGL's default depth range).
+      const std::vector<Vec4f> positions = {{-1, -1, 0.25f, 1}, {1, -1, 0.25f, 1}, {1, 1, 0.25f, 1},
+                                            {-1, -1, 0.25f, 1}, {1, 1, 0.25f, 1},  {-1, 1, 0.25f, 1}};
+      color.clear({0, 0, 0, 0});
+      depth.clear(1.0f);
+      test::drawArrays(r, fb, state, bindShaders(vs, fs), positions);
+      for (int y = 0; y < kS; ++y) {
+        for (int x = 0; x < kS; ++x) {
+          const Vec4f c = color.read(x, y);
+          ASSERT_EQ(c.w, 1.0f) << what << " pixel " << x << "," << y;
+          if (depthTest) {
+            ASSERT_EQ(c.x, 0.0f) << what << " pixel " << x << "," << y;
+            ASSERT_NEAR(c.y, 0.625f, 0.5f / 255.0f) << what << " pixel " << x << "," << y;
+          } else {
+            ASSERT_EQ(c, Vec4f(1.0f, 0.0f, 0.0f, 1.0f)) << what << " pixel " << x << "," << y;
+          }
+        }
+      }
+    }
+  }
+}
+
 // ---- derivatives -------------------------------------------------------------------
 
 struct DerivativeFs {

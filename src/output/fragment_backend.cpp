@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <limits>
 
 #include "output/blend.hpp"
 #include "output/depth_stencil.hpp"
@@ -37,6 +38,7 @@ FragmentBackend::FragmentBackend(const Framebuffer& fb, const PipelineState& sta
   const DepthStencilTarget* ds = fb.depthStencil;
   stencilActive_ = ds && state.stencil.enable && hasStencil(ds->format());
   depthStencilActive_ = ds && (state.depth.testEnable || stencilActive_);
+  readsDepth_ = depthStencilActive_ || shaders.table->writesDepth || readsFragCoord_;
   hierarchicalZ_ = fast && ds && state.depth.testEnable && !stencilActive_ && earlyTests_;
   colorTargets_ = std::min<int>(int(fb.colors.size()), shaders.table->colorOutputs);
   for (const ColorTarget* c : fb.colors) {
@@ -251,7 +253,7 @@ void FragmentBackend::shadeQuad(int qx, int qy, uint32_t coverage, FragmentInput
   }
 
   FragmentOutput<FragmentLanes> out;
-  out.depth = z;
+  out.depth = readsDepth_ ? z : FragmentLanes(std::numeric_limits<float>::quiet_NaN());
   shaders_.table->fragment(shaders_.fragmentShader, in, out);
   ++stats_.quadsShaded;
   stats_.fragmentsShaded += uint64_t(std::popcount(live));

@@ -62,6 +62,11 @@ class alignas(64) FragmentBackend {
   // Whether the shader reads FragmentInput::fragCoord (ShaderTable::readsFragCoord): where it does not,
   // neither the rasterizers nor this back end compute it, and it stays NaN.
   bool readsFragCoord() const { return readsFragCoord_; }
+  // Whether anything reads a fragment's window depth: the depth or stencil test, a shader that declares
+  // kWritesDepth (its FragmentOutput::depth starts at the fragment's) or reads fragCoord. Where nothing
+  // does, the fast rasterizer need not interpolate it, and on every path FragmentOutput::depth starts
+  // NaN (as fragCoord does for a shader that does not read it).
+  bool readsDepth() const { return readsDepth_; }
   template <int N> void shadeSpan(int qx, int qy, uint32_t coverage, FragmentInput<Float<N>>& in, Float<N> z);
   // shadeSpan, always inlined (fragment_backend_spans.hpp): for the loop over a whole block's spans.
   template <int N>
@@ -197,6 +202,7 @@ class alignas(64) FragmentBackend {
   bool hierarchicalZ_ = false;
   bool earlyTests_ = true;
   bool readsFragCoord_ = true;
+  bool readsDepth_ = true;
   bool depthStencilActive_ = false;
   bool stencilActive_ = false;
   int colorTargets_ = 0;

@@ -3,6 +3,7 @@
 // sample (OpenGL 4.6, 14.3.1 and 17.3; Vulkan "sample shading" off).
 #include <algorithm>
 #include <bit>
+#include <limits>
 
 #include "output/blend.hpp"
 #include "output/fragment_backend.hpp"
@@ -57,7 +58,7 @@ void FragmentBackend::shadeQuadSamples(int qx, int qy, const uint32_t sampleMask
   }
 
   FragmentOutput<FragmentLanes> out;
-  out.depth = zCentre;
+  out.depth = readsDepth_ ? zCentre : FragmentLanes(std::numeric_limits<float>::quiet_NaN());
   shaders_.table->fragment(shaders_.fragmentShader, in, out);
   ++stats_.quadsShaded;
   stats_.fragmentsShaded += uint64_t(std::popcount(pixels));

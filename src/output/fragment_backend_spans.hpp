@@ -3,6 +3,7 @@
 #pragma once
 
 #include <bit>
+#include <limits>
 
 #include "output/blend.hpp"
 #include "output/fragment_backend.hpp"
@@ -42,7 +43,7 @@ inline void FragmentBackend::shadeSpanInline(int qx, int qy, uint32_t coverage, 
   }();
   for (int t = 0; t < clearedColors_; ++t) out.colors[size_t(t)] = Vec4<F>();
   out.discarded = simd::MaskOf<F>();
-  out.depth = z;
+  out.depth = readsDepth_ ? z : F(std::numeric_limits<float>::quiet_NaN());
   if constexpr (N == 8) {
     shaders_.table->fragment8(shaders_.fragmentShader, in, out);
   } else {

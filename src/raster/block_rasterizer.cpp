@@ -11,6 +11,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <optional>
 
 #include "output/fragment_backend_spans.hpp"
@@ -216,11 +217,14 @@ struct Coverage {
 }
 
 // The span's inputs, interpolated into `in` at the lanes whose edge values
-// are e + offsets; returns their window depths.
+// are e + offsets; returns their window depths. Nothing where `needed` is
+// false (no varying to interpolate, and the back end reads no depth): the
+// depths are then NaN, which the back end does not read.
 template <int N>
 [[gnu::always_inline]] inline Float<N> interpolateSpan(const setup::TriangleInterpolator& interpolate,
                                                        const SpanOffsets<N>& offsets, const int64_t e[3],
-                                                       FragmentInput<Float<N>>& in) {
+                                                       bool needed, FragmentInput<Float<N>>& in) {
+  if (!needed) return Float<N>(std::numeric_limits<float>::quiet_NaN());
   Float<N> l[3];
   for (int i = 0; i < 3; ++i) l[i] = edgeToFloat<N>(offsets.edge[i] + e[i]);
   Float<N> z;
@@ -230,9 +234,9 @@ template <int N>
 
 template <int N>
 void shadeSpan(const setup::TriangleInterpolator& interpolate, const SpanOffsets<N>& offsets,
-               const int64_t e[3], int qx, int qy, uint32_t coverage, FragmentInput<Float<N>>& in,
-               output::FragmentBackend& backend) {
-  backend.shadeSpan<N>(qx, qy, coverage, in, interpolateSpan<N>(interpolate, offsets, e, in));
+               const int64_t e[3], bool interpolates, int qx, int qy, uint32_t coverage,
+               FragmentInput<Float<N>>& in, output::FragmentBackend& backend) {
+  backend.shadeSpan<N>(qx, qy, coverage, in, interpolateSpan<N>(interpolate, offsets, e, interpolates, in));
 }
 
 // A block whose 64 pixels are all covered and inside the targets: its four
@@ -242,14 +246,16 @@ void shadeSpan(const setup::TriangleInterpolator& interpolate, const SpanOffsets
 template <int N>
 [[gnu::noinline]] void shadeWholeBlock(const setup::TriangleInterpolator& interpolate,
                                        const SpanOffsets<N>& offsets, const int64_t blockCorner[3],
-                                       const int64_t stepX[3], const int64_t stepY[3], int bx, int by,
-                                       FragmentInput<Float<N>>& in, output::FragmentBackend& backend) {
+                                       const int64_t stepX[3], const int64_t stepY[3], bool interpolates,
+                                       int bx, int by, FragmentInput<Float<N>>& in,
+                                       output::FragmentBackend& backend) {
   constexpr uint32_t kAllLanes = (1u << N) - 1u;
   for (int qy = by; qy < by + kBlockSize; qy += 2) {
     for (int qx = bx; qx < bx + kBlockSize; qx += N / 2) {
       int64_t e[3];
       for (int i = 0; i < 3; ++i) e[i] = blockCorner[i] + (qx - bx) * stepX[i] + (qy - by) * stepY[i];
-      backend.shadeSpanInline<N>(qx, qy, kAllLanes, in, interpolateSpan<N>(interpolate, offsets, e, in));
+      backend.shadeSpanInline<N>(qx, qy, kAllLanes, in,
+                                 interpolateSpan<N>(interpolate, offsets, e, interpolates, in));
     }
   }
 }
@@ -354,6 +360,8 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
                   : std::optional<setup::VaryingGroups>(std::in_place, info.varyingCount, info.modes);
   const setup::TriangleInterpolator interpolate(t, info.groups ? *info.groups : *ownGroups,
                                                 backend.readsFragCoord());
+  // Spans of a draw with only flat varyings that reads no depth (W2) need no interpolation at all.
+  const bool spansInterpolate = backend.readsDepth() || interpolate.interpolatesVaryings();
   // The flat varyings go into each width's inputs once, on its first use.
   bool flat4 = false, flat8 = false, flat16 = false;
   auto withFlat = [&](auto& input, bool& written) -> const setup::TriangleInterpolator& {
@@ -424,11 +432,11 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
       }
       if (whole && blockSpans && by + kBlockSize <= backend.height()) {
         if (laneWidth == 16) {
-          shadeWholeBlock<16>(withFlat(in16, flat16), offsets16.get(stepX, stepY), spanRow, stepX, stepY, bx,
-                              by, in16, backend);
+          shadeWholeBlock<16>(withFlat(in16, flat16), offsets16.get(stepX, stepY), spanRow, stepX, stepY,
+                              spansInterpolate, bx, by, in16, backend);
         } else {
-          shadeWholeBlock<8>(withFlat(in8, flat8), offsets8.get(stepX, stepY), spanRow, stepX, stepY, bx, by,
-                             in8, backend);
+          shadeWholeBlock<8>(withFlat(in8, flat8), offsets8.get(stepX, stepY), spanRow, stepX, stepY,
+                             spansInterpolate, bx, by, in8, backend);
         }
       } else {
         for (int qy = qy0; qy < y1; qy += 2) {
@@ -440,17 +448,17 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
             const uint32_t left = whole ? 0xffu : spanCoverage<8>(mask, shift);
             const uint32_t right = whole ? 0xffu : spanCoverage<8>(mask, shift + 4);
             if (laneWidth == 16 && left && right) {
-              shadeSpan<16>(withFlat(in16, flat16), offsets16.get(stepX, stepY), spanRow, bx, qy,
-                            left | (right << 8), in16, backend);
+              shadeSpan<16>(withFlat(in16, flat16), offsets16.get(stepX, stepY), spanRow, spansInterpolate,
+                            bx, qy, left | (right << 8), in16, backend);
             } else {
               if (left)
-                shadeSpan<8>(withFlat(in8, flat8), offsets8.get(stepX, stepY), spanRow, bx, qy, left, in8,
-                             backend);
+                shadeSpan<8>(withFlat(in8, flat8), offsets8.get(stepX, stepY), spanRow, spansInterpolate, bx,
+                             qy, left, in8, backend);
               if (right) {
                 int64_t e[3];
                 for (int i = 0; i < 3; ++i) e[i] = spanRow[i] + halfStepX[i];
-                shadeSpan<8>(withFlat(in8, flat8), offsets8.get(stepX, stepY), e, bx + 4, qy, right, in8,
-                             backend);
+                shadeSpan<8>(withFlat(in8, flat8), offsets8.get(stepX, stepY), e, spansInterpolate, bx + 4,
+                             qy, right, in8, backend);
               }
             }
           } else {

@@ -55,6 +55,9 @@ class TriangleInterpolator {
     for (int j = 0; j < g_.flatCount; ++j) in.varyings[g_.flat[j]] = F(flat[g_.flat[j]]);
   }
 
+  // Whether operator() writes a varying (one is smooth or linear).
+  bool interpolatesVaryings() const { return g_.smoothCount + g_.linearCount > 0; }
+
   // Every other input at the lanes whose edge values are l.
   template <class F> void operator()(const F l[3], FragmentInput<F>& in, F& z) const {
     const TriangleSetup& t = t_;

@@ -72,7 +72,9 @@ template <class F> struct FragmentInput {
 
 template <class F> struct FragmentOutput {
   std::array<Vec4<F>, kMaxColorTargets> colors{};
-  F depth;                      // window depth, read when the shader declares kWritesDepth
+  // On entry the fragment's window depth where the draw reads depth (a depth or stencil test,
+  // kWritesDepth, kReadsFragCoord), else NaN; read back when the shader declares kWritesDepth.
+  F depth;
   simd::MaskOf<F> discarded{};  // lanes the shader killed
   void discard(simd::MaskOf<F> where) { discarded = discarded | where; }
 };
