@@ -140,7 +140,7 @@ static_assert(geometry::kPlaneCount + 1 <= 16, "clip codes and the finiteness fl
 template <class T> struct alignas(64) PerThread { T value{}; };
 // Triangles the parallel front end sets up at once. Each window ends in two rounds of the pool (its
 // parts, then the tiles of its batch), whose joins leave a thread waiting: 16384 gave W4 (a million
-// triangles) 0.92x-0.95x the time of 4096 at two threads, 65536 no more than 16384.
+// triangles) 0.91x-0.94x the time of 4096 at two threads, 65536 no more than 16384.
 constexpr size_t kSetupWindow = 16384;
 constexpr uint32_t kSetupParts = 16;     // in this many parts (any thread count gives the same result)
 constexpr uint32_t kVertexChunk = 2048;  // vertices per parallel vertex-shading task
