@@ -176,7 +176,9 @@ class DrawContext {
         args_(args),
         extent_(extent),
         stats_(stats),
-        layout_(shaders.table->varyingCount, state.raster.clipDistanceMask),
+        // Only points with a programmed size read the point size (drawPoint).
+        layout_(shaders.table->varyingCount, state.raster.clipDistanceMask,
+                state.topology == Topology::PointList && state.raster.programPointSize),
         viewport_(state.viewport.value_or(Viewport{0, 0, float(extent.width), float(extent.height), 0, 1})),
         transform_(viewport_, state.raster.convention, extent.height),
         rect_(drawRect(state, viewport_, extent.width, extent.height)),
@@ -403,7 +405,7 @@ class DrawContext {
         out[layout_.varyingOffset() + k] = o.varyings[size_t(k)][i];
       for (int k = 0; k < layout_.clipDistanceCount; ++k)
         out[layout_.clipDistanceOffset() + k] = o.clipDistances[size_t(k)][i];
-      out[layout_.pointSizeOffset()] = o.pointSize[i];
+      if (layout_.pointSize) out[layout_.pointSizeOffset()] = o.pointSize[i];
     }
     storeCodes(o, slots, count);
   }
@@ -459,7 +461,7 @@ class DrawContext {
     for (int k = 0; k < layout_.clipDistanceCount; ++k) {
       out[layout_.clipDistanceOffset() + k] = o.clipDistances[size_t(k)][0];
     }
-    out[layout_.pointSizeOffset()] = o.pointSize[0];
+    if (layout_.pointSize) out[layout_.pointSizeOffset()] = o.pointSize[0];
     const uint32_t slots[1] = {uint32_t(slot)};
     storeCodes(o, slots, 1);
   }
@@ -904,7 +906,7 @@ class DrawContext {
     }
     float size = state_.raster.pointSize;
     if (state_.raster.programPointSize) {
-      const float s = v[layout_.pointSizeOffset()];
+      const float s = v[layout_.pointSizeOffset()];  // in the layout: programPointSize on a point list
       size = std::isfinite(s) ? std::clamp(s, 1.0f, 4096.0f) : 1.0f;
     }
     raster::PointContext ctx{transform_, rect_, size};
