@@ -299,20 +299,24 @@ TEST_P(ClippingTest, NonFiniteVerticesDropTheirTrianglesAndHugeOnesStayFinite) {
   const std::vector<Vec4f> bad = {{nan, 0, 0, 1}, {0, inf, 0, 1}, {-inf, 0, 0, 1}, {0, 0, nan, 1},
                                   {0, 0, 0, nan}, {0, 0, 0, inf}, {0, 0, inf, 1}};
   for (const Vec4f& b : bad) clip.insert(clip.end(), {{-0.5f, -0.9f, 0, 1}, b, {0.9f, -0.9f, 0, 1}});
-  Target t;
   test::PassThroughVs<0> vs;
   test::ConstantColorFs fs;
-  Renderer r;
-  test::drawTriangleList(r, t.fb, stateFor(GetParam()), bindShaders(vs, fs), clip);
-  EXPECT_EQ(r.stats().primitivesInvalid, bad.size());
-  const std::vector<Vec2d> ordinary = {ndcToImage(-0.875, 0.875), ndcToImage(-0.125, 0.875),
-                                       ndcToImage(-0.875, 0.125)};
-  const auto ordinaryMask = test::referenceMask(kSize, kSize, ordinary);
-  for (int y = 0; y < kSize; ++y)
-    for (int x = 0; x < kSize; ++x) {
-      const bool want = (x >= 32 && y >= 16 && y < 48) || ordinaryMask[size_t(y) * kSize + x];
-      ASSERT_EQ(test::red8(t.color, x, y) != 0, want) << "pixel " << x << "," << y;
-    }
+  // The reference path assembles triangle by triangle (runSegment), the fast path a list in parts.
+  for (const RenderPath path : {RenderPath::Reference, RenderPath::Fast}) {
+    Target t;
+    Renderer r;
+    r.setPath(path);
+    test::drawTriangleList(r, t.fb, stateFor(GetParam()), bindShaders(vs, fs), clip);
+    EXPECT_EQ(r.stats().primitivesInvalid, bad.size());
+    const std::vector<Vec2d> ordinary = {ndcToImage(-0.875, 0.875), ndcToImage(-0.125, 0.875),
+                                         ndcToImage(-0.875, 0.125)};
+    const auto ordinaryMask = test::referenceMask(kSize, kSize, ordinary);
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x) {
+        const bool want = (x >= 32 && y >= 16 && y < 48) || ordinaryMask[size_t(y) * kSize + x];
+        ASSERT_EQ(test::red8(t.color, x, y) != 0, want) << "pixel " << x << "," << y;
+      }
+  }
 }
 
 // varying = 3x - 2y + 5z + 7w of the clip position; outputs (varying, fragCoord.z, fragCoord.w, 1).

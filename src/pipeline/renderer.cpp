@@ -72,10 +72,6 @@ bool isTriangleTopology(Topology t) {
   return t == Topology::TriangleList || t == Topology::TriangleStrip || t == Topology::TriangleFan;
 }
 
-bool finitePosition(const float* v) {
-  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]);
-}
-
 }  // namespace
 
 // A triangle whose vertices are shaded, waiting for the parallel front end.
@@ -478,11 +474,9 @@ class DrawContext {
                                    stats_.verticesReferenced += uint64_t(p.vertexCount);
                                    interp_.primitiveId = primitiveId_++;
                                    interp_.flat = v[p.provoking] + layout_.varyingOffset();
-                                   for (int i = 0; i < p.vertexCount; ++i) {
-                                     if (!finitePosition(v[i])) {
-                                       ++stats_.primitivesInvalid;
-                                       return;
-                                     }
+                                   if (!finitePositions(slot, p.vertexCount)) {
+                                     ++stats_.primitivesInvalid;
+                                     return;
                                    }
                                    if (p.vertexCount == 3 && parallelSetup_) {
                                      deferTriangle(slot, slot[p.provoking]);
@@ -511,6 +505,13 @@ class DrawContext {
   template <class Slot> bool rejectedByFrustum(const Slot slot[3]) const {
     const uint16_t* c = scratch_.codes.data();
     return (c[slot[0] * 2] & c[slot[1] * 2] & c[slot[2] * 2] & kPlaneBits) != 0;
+  }
+  // Whether the shaded positions of the n slots are all finite: the flag storeCodes keeps with the codes.
+  template <class Slot> bool finitePositions(const Slot* slot, int n) const {
+    const uint16_t* c = scratch_.codes.data();
+    uint32_t outside = 0;
+    for (int i = 0; i < n; ++i) outside |= c[size_t(slot[i]) * 2];
+    return (outside & kNotFinite) == 0;
   }
   template <class Slot> uint32_t planesToClip(const Slot slot[3]) const {
     const uint16_t* c = scratch_.codes.data();
@@ -626,9 +627,7 @@ class DrawContext {
         p.primitiveId = firstId + uint32_t(i);
         ++stats.primitivesAssembled;
         stats.verticesReferenced += 3;
-        // finitePosition of the three, from the flags shadeVertices stored with the codes.
-        const uint16_t* c = scratch_.codes.data();
-        if ((c[size_t(p.slot[0]) * 2] | c[size_t(p.slot[1]) * 2] | c[size_t(p.slot[2]) * 2]) & kNotFinite) {
+        if (!finitePositions(p.slot, 3)) {
           ++stats.primitivesInvalid;
           return false;
         }
