@@ -309,13 +309,13 @@ struct TexturedVertexShader {
   }
 };
 
-// The fragment colour is the filtered texel (glpeer's FS_TEX: texture(u_tex, v_uv)).
+// The fragment colour is the filtered texel (glpeer's FS_TEX: texture(u_tex, v_uv)); the texture and its
+// sampler are bound once, as a descriptor is.
 struct TexturedFragmentShader {
   static constexpr bool kReadsFragCoord = false;
-  const Texture* texture = nullptr;
-  Sampler sampler;
+  SampledTexture texture;
   template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
-    out.colors[0] = sample(*texture, sampler, Vec2<F>(in.varyings[0], in.varyings[1]), in);
+    out.colors[0] = sample(texture, Vec2<F>(in.varyings[0], in.varyings[1]), in);
   }
 };
 
@@ -337,7 +337,9 @@ class TexturedPlanesWorkload final : public Workload {
       : Workload("W3", "texture-trilinear", "Mfrag/s",
                  kW3Fragments * (double(width) * double(height)) / (double(kDefaultWidth) * kDefaultHeight),
                  width, height),
-        texture_(makeW3Texture()) {
+        texture_(makeW3Texture()),
+        // LINEAR_MIPMAP_LINEAR, LINEAR, REPEAT, no anisotropy.
+        fragmentShader_{SampledTexture(texture_, Sampler::trilinear(AddressMode::Repeat))} {
     std::vector<float> positions;
     appendPlane(positions, -1.0f, -100.0f, 100.0f, -200.0f, 0.5f, true);   // floor, faces +y
     appendPlane(positions, +1.0f, -100.0f, 100.0f, -200.0f, 0.5f, false);  // ceiling, faces -y
@@ -357,9 +359,6 @@ class TexturedPlanesWorkload final : public Workload {
     const Mat4<double> projection = perspective(fovy, double(width) / double(height), 0.1, 100.0);
     const Mat4<double> view = lookAt(Vec3d{0, 0, 0}, Vec3d{0, 0, -1}, Vec3d{0, 1, 0});
     vertexShader_.mvp = Mat4<float>(projection * view);
-    // LINEAR_MIPMAP_LINEAR, LINEAR, REPEAT, no anisotropy.
-    fragmentShader_.texture = &texture_;
-    fragmentShader_.sampler = Sampler::trilinear(AddressMode::Repeat);
     shaders_ = bindShaders(vertexShader_, fragmentShader_);
   }
 
@@ -372,11 +371,11 @@ class TexturedPlanesWorkload final : public Workload {
 
  private:
   Texture texture_;
+  TexturedFragmentShader fragmentShader_;  // after texture_, which it refers to
   Buffer vertices_;
   VertexInputs inputs_;
   PipelineState state_;
   TexturedVertexShader vertexShader_;
-  TexturedFragmentShader fragmentShader_;
   ShaderSet shaders_;
 };
 

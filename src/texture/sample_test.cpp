@@ -1013,5 +1013,130 @@ TEST(SamplerDeterminism, SameBitsAtEveryLaneWidth) {
   EXPECT_EQ(runAt<Float<16>>(in, implicit), reference);
 }
 
+// ---- SampledTexture: a texture and a sampler checked once
+// --------------------------------------------------------------------
+
+// Every function through a SampledTexture gives the bits of the same lookup with the texture and the
+// sampler given separately, at every lane width, for each path a plan can pick: RGBA8 words with and
+// without the level pair, BC1 words, float texels (sRGB, border, 3D, cube, array) and depth comparison.
+TEST(SampledTexture, GivesTheBitsOfTheTextureAndTheSamplerGivenApart) {
+  Texture rgba = noiseTexture({TextureType::Tex2D, TextureFormat::RGBA8_UNorm, 64, 32, 1, 1, 0});
+  rgba.generateMipmaps();
+  const Texture oneLevel = noiseTexture({TextureType::Tex2D, TextureFormat::RGBA8_UNorm, 16, 16, 1, 1, 1});
+  const Texture bc1 = noiseTexture({TextureType::Tex2D, TextureFormat::BC1_UNorm, 16, 8, 1, 1, 0});
+  const Texture srgb = noiseTexture({TextureType::Tex2D, TextureFormat::SRGB8_A8, 17, 9, 1, 1, 0});
+  const Texture line = noiseTexture({TextureType::Tex1D, TextureFormat::RGBA8_UNorm, 32, 1, 1, 1, 0});
+  const Texture volume = noiseTexture({TextureType::Tex3D, TextureFormat::RGBA8_UNorm, 8, 4, 4, 1, 0});
+  const Texture cube = noiseTexture({TextureType::Cube, TextureFormat::RGBA16_Float, 8, 8, 1, 1, 0});
+  const Texture array = noiseTexture({TextureType::Tex2DArray, TextureFormat::RGBA8_UNorm, 8, 8, 1, 5, 0});
+  const Texture depth = noiseTexture({TextureType::Tex2D, TextureFormat::D24_UNorm, 16, 16, 1, 1, 0});
+
+  Sampler aniso = Sampler::trilinear(AddressMode::MirroredRepeat, 4.0f);
+  aniso.lodBias = 0.3f;
+  Sampler border = make(Filter::Linear, Filter::Linear, MipFilter::Linear, AddressMode::ClampToBorder);
+  border.borderColor = {0.25f, 0.5f, 0.75f, 1.0f};
+  Sampler pcf = compareSampler(Filter::Linear, CompareOp::LessOrEqual);
+  pcf.mipFilter = MipFilter::Linear;
+  const Sampler samplers[] = {Sampler::trilinear(AddressMode::Repeat),
+                              Sampler::trilinear(AddressMode::ClampToEdge),
+                              Sampler::bilinear(AddressMode::Repeat),
+                              Sampler::nearest(AddressMode::MirroredRepeat),
+                              aniso,
+                              border};
+
+  const auto compare = [&](const char* what, auto lookup) {
+    const auto in = makeInputs();
+    const auto bound = [&](const auto& a) { return lookup(a, std::true_type{}); };
+    const auto apart = [&](const auto& a) { return lookup(a, std::false_type{}); };
+    EXPECT_EQ(runAt<float>(in, bound), runAt<float>(in, apart)) << what << ": float";
+    EXPECT_EQ(runAt<Float<4>>(in, bound), runAt<Float<4>>(in, apart)) << what << ": 4 lanes";
+    EXPECT_EQ(runAt<Float<8>>(in, bound), runAt<Float<8>>(in, apart)) << what << ": 8 lanes";
+    EXPECT_EQ(runAt<Float<16>>(in, bound), runAt<Float<16>>(in, apart)) << what << ": 16 lanes";
+  };
+  for (const Sampler& smp : samplers) {
+    for (const Texture* t : std::array<const Texture*, 4>{&rgba, &oneLevel, &bc1, &srgb}) {
+      const SampledTexture st(*t, smp);
+      compare("2D sampleGrad",
+              [&]<class F, bool kBound>(const std::array<F, kInputs>& a, std::bool_constant<kBound>) {
+                const Vec2<F> c(a[0], a[1]), dx(a[3], a[4]), dy(a[5], a[2] * F(0.01f));
+                return kBound ? sampleGrad(st, c, dx, dy) : sampleGrad(*t, smp, c, dx, dy);
+              });
+      compare("2D sampleLevel",
+              [&]<class F, bool kBound>(const std::array<F, kInputs>& a, std::bool_constant<kBound>) {
+                const Vec2<F> c(a[0], a[1]);
+                return kBound ? sampleLevel(st, c, a[6] * F(0.3f)) : sampleLevel(*t, smp, c, a[6] * F(0.3f));
+              });
+      compare("2D implicit LOD",
+              [&]<class F, bool kBound>(const std::array<F, kInputs>& a, std::bool_constant<kBound>) {
+                if constexpr (simd::LaneTraits<F>::kLanes % 4 != 0) {
+                  return Vec4<F>(F(0.0f));
+                } else {
+                  FragmentInput<F> fragment{};
+                  const Vec2<F> c(a[0] * F(0.01f), a[1] * F(0.05f));
+                  return kBound ? sample(st, c, fragment) : sample(*t, smp, c, fragment);
+                }
+              });
+    }
+    const SampledTexture st1(line, smp), st3(volume, smp), stCube(cube, smp), stArray(array, smp);
+    compare("1D", [&]<class F, bool kBound>(const std::array<F, kInputs>& a, std::bool_constant<kBound>) {
+      return kBound ? sampleGrad(st1, a[0], a[3], a[4]) : sampleGrad(line, smp, a[0], a[3], a[4]);
+    });
+    compare("3D", [&]<class F, bool kBound>(const std::array<F, kInputs>& a, std::bool_constant<kBound>) {
+      const Vec3<F> c(a[0], a[1], a[2]), dx(a[3], a[4], a[5]), dy(a[5], a[3], a[4]);
+      return kBound ? sample(st3, c, dx, dy) : sample(volume, smp, c, dx, dy);
+    });
+    compare("cube", [&]<class F, bool kBound>(const std::array<F, kInputs>& a, std::bool_constant<kBound>) {
+      const Vec3<F> c(a[0], a[1], a[2]), dx(a[3], a[4], a[5]), dy(a[4], a[5], a[3]);
+      return kBound ? sampleGrad(stCube, c, dx, dy) : sampleGrad(cube, smp, c, dx, dy);
+    });
+    compare("2D array",
+            [&]<class F, bool kBound>(const std::array<F, kInputs>& a, std::bool_constant<kBound>) {
+              const Vec3<F> c(a[0], a[1], a[2] * F(2.0f));
+              return kBound ? sampleLevel(stArray, c, a[6]) : sampleLevel(array, smp, c, a[6]);
+            });
+  }
+  const SampledTexture shadow(depth, pcf);
+  compare("depth comparison", [&]<class F, bool kBound>(const std::array<F, kInputs>& a,
+                                                        std::bool_constant<kBound>) {
+    const Vec2<F> c(a[0], a[1]), dx(a[3], a[4]), dy(a[5], a[3]);
+    F r;
+    if constexpr (kBound) {
+      r = sampleCompareGrad(shadow, c, a[7], dx, dy) + sampleCompareLevel(shadow, c, a[7], a[6]);
+    } else {
+      r = sampleCompareGrad(depth, pcf, c, a[7], dx, dy) + sampleCompareLevel(depth, pcf, c, a[7], a[6]);
+    }
+    if constexpr (simd::LaneTraits<F>::kLanes % 4 == 0) {
+      FragmentInput<F> fragment{};
+      r = r +
+          (kBound ? sampleCompare(shadow, c, a[7], fragment) : sampleCompare(depth, pcf, c, a[7], fragment));
+    }
+    return Vec4<F>(r, r, r, r);
+  });
+}
+
+// The sampler is validated when the pair is made, and copied: a later change to the caller's sampler
+// neither reaches the lookups nor skips a check. The coordinates are still checked at every lookup.
+TEST(SampledTexture, ChecksTheSamplerOnceAndKeepsItsOwnCopy) {
+  const Texture t = float2D(2, 1, {1, 2});
+  Sampler bad;
+  bad.maxAnisotropy = 0.5f;
+  expectError([&] { (void)SampledTexture(t, bad); }, ErrorCode::InvalidArgument, "maxAnisotropy");
+  bad.maxAnisotropy = 1.0f;
+  bad.mipFilter = MipFilter(7);
+  expectError([&] { (void)SampledTexture(t, bad); }, ErrorCode::InvalidArgument, "mipFilter");
+
+  Sampler smp = Sampler::nearest(AddressMode::ClampToEdge);
+  const SampledTexture st(t, smp);
+  smp.magFilter = Filter::Linear;  // the caller's sampler, not the pair's
+  smp.minFilter = Filter(9);
+  EXPECT_EQ(sampleLevel(st, Vec2f(0.5f, 0.5f), 0.0f).x, 2.0f);  // nearest: texel 1, not the blend 1.5
+  EXPECT_EQ(&st.texture(), &t);
+  EXPECT_EQ(st.sampler().magFilter, Filter::Nearest);
+  expectError([&] { sampleLevel(st, Vec3f(0, 0, 0), 0.0f); }, ErrorCode::InvalidArgument,
+              "takes 2 coordinates");
+  expectError([&] { sampleLevel(SampledTexture(faceTexture(), Sampler()), Vec2f(0, 0), 0.0f); },
+              ErrorCode::InvalidArgument, "cube texture takes 3");
+}
+
 }  // namespace
 }  // namespace tessera

@@ -67,6 +67,7 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <concepts>
 #include <cstdint>
@@ -79,6 +80,7 @@
 #include <tessera/pipeline/shader.hpp>
 #include <tessera/simd/lanes.hpp>
 #include <tessera/texture/format.hpp>
+#include <tessera/texture/sampled_texture.hpp>
 #include <tessera/texture/sampler.hpp>
 #include <tessera/texture/texture.hpp>
 #include <tessera/texture/unorm8_filter.hpp>
@@ -259,6 +261,12 @@ template <int N>
   right = gatherWords<N>(base + 4, index);
 }
 
+// The four taps of a bilinear RGBA8 lookup as named words, not an array: the compiler keeps them in
+// registers from the loads to the lerps, where an array indexed by tap would live in memory.
+template <class F> struct BilinearWords {
+  IntT<F> t00, t10, t01, t11;  // (x0, y0), (x0 + 1, y0), (x0, y0 + 1), (x0 + 1, y0 + 1)
+};
+
 // Texel addressing of one RGBA8 level for all lanes at once: the level's layer, its size and (for power-of-
 // two sizes with repeat addressing, the common case) the wrap as a mask. Other address modes wrap per lane.
 template <class F> struct Rgba8Level {
@@ -330,7 +338,7 @@ using V = simd::Int<16>::Vec;
 // loaded nothing, when some quad does not fit.
 [[gnu::always_inline]] inline bool loadQuadWindows(const Rgba8Level<simd::Float<16>>& lv, const Sampler& smp,
                                                    const simd::Int<16>& x0, const simd::Int<16>& y0,
-                                                   simd::Int<16>* words) {
+                                                   BilinearWords<simd::Float<16>>& words) {
   using quad_window::V;
   const bool clampToEdge =
       smp.addressU == AddressMode::ClampToEdge && smp.addressV == AddressMode::ClampToEdge;
@@ -349,7 +357,9 @@ using V = simd::Int<16>::Vec;
        _mm512_cmpge_epu32_mask(__m512i(oy), _mm512_set1_epi32(height - 3))) != 0) {
     return false;
   }
-  const V origin = oy * lv.pitch + ox;
+  // With repeat on power-of-two sizes the pitch is the width, a power of two: a shift, not the multiply's
+  // ten-cycle latency on the way to the loads.
+  const V origin = (lv.repeatPow2 ? oy << std::countr_zero(unsigned(lv.pitch)) : oy * lv.pitch) + ox;
   const size_t rowBytes = size_t(lv.pitch) * 4;
   const uint8_t* base = lv.base;
   const __m512i w0 = quad_window::load(base + size_t(uint32_t(origin[0])) * 4, rowBytes);
@@ -359,10 +369,10 @@ using V = simd::Int<16>::Vec;
   // Lane i's tap (kx, ky) is element (dy + ky) 4 + dx + kx of its quad's window.
   const V second{0, 0, 0, 0, 16, 16, 16, 16, 0, 0, 0, 0, 16, 16, 16, 16};
   const V index = (dy << 2) + dx + second;
-  words[0] = quad_window::pick(index, w0, w1, w2, w3);
-  words[1] = quad_window::pick(index + 1, w0, w1, w2, w3);
-  words[2] = quad_window::pick(index + 4, w0, w1, w2, w3);
-  words[3] = quad_window::pick(index + 5, w0, w1, w2, w3);
+  words.t00 = quad_window::pick(index, w0, w1, w2, w3);
+  words.t10 = quad_window::pick(index + 1, w0, w1, w2, w3);
+  words.t01 = quad_window::pick(index + 4, w0, w1, w2, w3);
+  words.t11 = quad_window::pick(index + 5, w0, w1, w2, w3);
   return true;
 }
 #endif
@@ -378,11 +388,6 @@ template <class F>
                                                   const Rgba8Level<F>* lv, IntT<F>* words) {
   if constexpr (kLanes<F> >= 2) {
     if (lv != nullptr) {
-#if defined(__AVX512F__)
-      if constexpr (kLanes<F> == 16) {
-        if (nx == 2 && ny == 2 && loadQuadWindows(*lv, smp, x0, y0, words)) return;
-      }
-#endif
       const IntT<F> xa = lv->wrapX(x0, smp);
       const IntT<F> xb = nx == 2 ? lv->wrapX(x0 + IntT<F>(1), smp) : xa;
       const bool adjacent = nx == 2 && simd::all(xb == xa + IntT<F>(1));
@@ -669,17 +674,10 @@ Vec4<F> filterLevelTaps(const Texture& tex, const Sampler& smp, int dims, Filter
 }
 
 // ---- RGBA8 lookups in 8.8 fixed point (docs/adr/0012) -----------------------------------------------------
-// RGBA8 1D, 2D and 2D-array lookups without a border are filtered on the packed texel words
-// (unorm8_filter.hpp) and converted to float once, at the end; so are BC1/BC2/BC3 UNorm textures, whose
-// texels decode to RGBA8 words, so that they sample exactly as their decompressed RGBA8 levels.
-inline bool filtersRgba8Words(const Texture& tex, const Sampler& smp, int dims, bool compare) {
-  const TextureFormat f = tex.format();
-  const bool words = f == TextureFormat::RGBA8_UNorm || f == TextureFormat::BC1_UNorm ||
-                     f == TextureFormat::BC2_UNorm || f == TextureFormat::BC3_UNorm;
-  return words && dims <= 2 && tex.type() != TextureType::Cube && !compare &&
-         smp.addressU != AddressMode::ClampToBorder &&
-         (dims == 1 || smp.addressV != AddressMode::ClampToBorder);
-}
+// RGBA8 1D, 2D and 2D-array lookups without a border (LookupPlan::rgba8Words) are filtered on the packed
+// texel words (unorm8_filter.hpp) and converted to float once, at the end; so are BC1/BC2/BC3 UNorm
+// textures, whose texels decode to RGBA8 words, so that they sample exactly as their decompressed RGBA8
+// levels.
 
 // s * size in 8.8 fixed point less half a texel: round(s * (256 size)) - 128, the product clamped to
 // +-2^30 first (+-2^22 texels; NaN -> -2^30), so the texel index is `>> 8` and the weight `& 255`.
@@ -697,8 +695,8 @@ template <class F>
                                                          Filter filter, const Vec3<F>& p,
                                                          const IntT<F>& layer, const IntT<F>& level,
                                                          const F& w, const F& h, const Rgba8Level<F>* lv) {
-  IntT<F> words[4];
   if (filter == Filter::Nearest) {
+    IntT<F> words[1];
     const IntT<F> x = toIntClamped(simd::floor(texelSpace(p.x * w)));
     const IntT<F> y = dims >= 2 ? toIntClamped(simd::floor(texelSpace(p.y * h))) : IntT<F>(0);
     loadRgba8Words(tex, smp, level, layer, x, y, 1, 1, lv, words);
@@ -707,12 +705,23 @@ template <class F>
   const IntT<F> u = fixedPointTexel(p.x, w);
   const IntT<F> wx = u & IntT<F>(255);
   if (dims == 1) {
+    IntT<F> words[2];
     loadRgba8Words(tex, smp, level, layer, u >> 8, IntT<F>(0), 2, 1, lv, words);
     return lerpUnorm8(words[0], words[1], wx);
   }
   const IntT<F> v = fixedPointTexel(p.y, h);
+  const IntT<F> wy = v & IntT<F>(255);
+#if defined(__AVX512F__)
+  if constexpr (kLanes<F> == 16) {
+    BilinearWords<F> taps;
+    if (lv != nullptr && loadQuadWindows(*lv, smp, u >> 8, v >> 8, taps)) {
+      return bilerpUnorm8(taps.t00, taps.t10, taps.t01, taps.t11, wx, wy);
+    }
+  }
+#endif
+  IntT<F> words[4];
   loadRgba8Words(tex, smp, level, layer, u >> 8, v >> 8, 2, 2, lv, words);
-  return bilerpUnorm8(words[0], words[1], words[2], words[3], wx, v & IntT<F>(255));
+  return bilerpUnorm8(words[0], words[1], words[2], words[3], wx, wy);
 }
 
 template <class F>
@@ -836,15 +845,14 @@ template <class F> struct FloatTexelsAt {
 // with weight 0 is the first level's word, so no lane needs a select). False, having computed nothing
 // that is kept, when a lane falls outside the case. `levelGuess`, when not negative, is the caller's
 // guess of floor(lambda), known before lambda itself (sampleWithGradients): the loads then need not
-// wait for lambda, and a wrong guess only sends the lookup to selectLevels.
+// wait for lambda, and a wrong guess only sends the lookup to selectLevels. Only where the plan's
+// levelPair holds (an RGBA8_UNorm texture with more than one level, mipFilter Linear).
 template <class F>
 [[gnu::always_inline]] inline bool filterRgba8WordsInLevelPair(const Texture& tex, const Sampler& smp,
                                                                int dims, const Vec3<F>& p,
                                                                const IntT<F>& layer, const F& lambda,
                                                                int levelGuess, IntT<F>& words) {
   const int q = tex.levels() - 1;
-  if (tex.format() != TextureFormat::RGBA8_UNorm || smp.mipFilter != MipFilter::Linear || q == 0)
-    return false;
   const F fl = simd::floor(lambda);
   const float first = levelGuess >= 0 ? float(levelGuess) : get(fl, 0);
   const int layer0 = get(layer, 0);
@@ -866,12 +874,14 @@ template <class F>
 }
 
 template <class F>
-Vec4<F> sampleAtLambda(const Texture& tex, const Sampler& smp, int dims, const Vec3<F>& p,
-                       const IntT<F>& layer, const F& lambda, const F* ref, int levelGuess = -1) {
-  if (filtersRgba8Words(tex, smp, dims, ref != nullptr)) {
+Vec4<F> sampleAtLambda(const Texture& tex, const Sampler& smp, const LookupPlan& plan, int dims,
+                       const Vec3<F>& p, const IntT<F>& layer, const F& lambda, const F* ref,
+                       int levelGuess = -1) {
+  if (plan.rgba8Words && ref == nullptr) {
     if constexpr (kLanes<F> >= 2) {
       IntT<F> words;
-      if (filterRgba8WordsInLevelPair(tex, smp, dims, p, layer, lambda, levelGuess, words)) {
+      if (plan.levelPair &&
+          filterRgba8WordsInLevelPair(tex, smp, dims, p, layer, lambda, levelGuess, words)) {
         return rgba8Texels<F>(words);
       }
     }
@@ -900,10 +910,10 @@ inline int guessLevel(const Sampler& smp, float rho2, int dims) {
 
 // Implicit or gradient LOD (section 8.14.1), with EXT_texture_filter_anisotropic's probes.
 template <class F>
-[[gnu::always_inline]] inline Vec4<F> sampleWithGradients(const Texture& tex, const Sampler& smp, int dims,
-                                                          const Vec3<F>& p, const IntT<F>& layer,
-                                                          const Vec3<F>& dx, const Vec3<F>& dy,
-                                                          const F* ref) {
+[[gnu::always_inline]] inline Vec4<F> sampleWithGradients(const Texture& tex, const Sampler& smp,
+                                                          const LookupPlan& plan, int dims, const Vec3<F>& p,
+                                                          const IntT<F>& layer, const Vec3<F>& dx,
+                                                          const Vec3<F>& dy, const F* ref) {
   const TextureLevel& l0 = tex.levelUnchecked(0);
   const F sw(float(l0.width)), sh(float(l0.height)), sd(float(l0.depth));
   const F ux = dx.x * sw, vx = dx.y * sh, wx = dx.z * sd;
@@ -926,7 +936,7 @@ template <class F>
     // log2(sqrt(rho^2)) only in the last bits, by the square root's rounding).
     const F rho2 = simd::max(px2, py2);
     const F lambda = dims == 1 ? log2Float(rho2) : F(0.5f) * log2Float(rho2);
-    return sampleAtLambda(tex, smp, dims, p, layer, finalLambda(smp, lambda), ref,
+    return sampleAtLambda(tex, smp, plan, dims, p, layer, finalLambda(smp, lambda), ref,
                           guessLevel(smp, get(rho2, 0), dims));
   }
   const F px = simd::sqrt(px2), py = simd::sqrt(py2);
@@ -942,7 +952,7 @@ template <class F>
     if (i > 1 && !simd::any(active)) break;
     const F offset = fi / spacing - F(0.5f);
     const Vec3<F> probe{p.x + axis.x * offset, p.y + axis.y * offset, p.z + axis.z * offset};
-    const Vec4<F> s = sampleAtLambda(tex, smp, dims, probe, layer, lambda, ref);
+    const Vec4<F> s = sampleAtLambda(tex, smp, plan, dims, probe, layer, lambda, ref);
     sum = i == 1 ? s : select4<F>(active, sum + s, sum);
   }
   return {sum.x / n, sum.y / n, sum.z / n, sum.w / n};
@@ -988,18 +998,18 @@ template <class F> F cubeDerivative(F c, F dc, F absMa, F dAbsMa) {
 // Inline, its message built out of line: every lookup checks, and a call would cost the caller's vector
 // registers.
 [[gnu::always_inline]] inline void checkCoordinates(const Texture& tex, int coordDims, const char* function) {
-  const TextureType type = tex.type();
-  const int needed = type == TextureType::Tex1D ? 1 : (type == TextureType::Tex2D ? 2 : 3);
-  if (coordDims != needed) throwCoordinates(type, needed, coordDims, function);
+  const int needed = coordinateCount(tex.type());
+  if (coordDims != needed) throwCoordinates(tex.type(), needed, coordDims, function);
 }
 
-// Everything the public functions share: coordinates per texture type, then LOD and filtering.
-// Exactly one of (dx, dy) and lod is given; ref only for comparisons.
+// Everything the public functions share: coordinates per texture type, then LOD and filtering, for a
+// valid sampler and the plan of (tex, sampler). Exactly one of (dx, dy) and lod is given; ref only for
+// comparisons.
 template <class F>
-Vec4<F> sampleImpl(const Texture& tex, const Sampler& sampler, int coordDims, const Vec3<F>& c,
-                   const Vec3<F>* dx, const Vec3<F>* dy, const F* lod, const F* ref, const char* function) {
-  sampler.validate();
-  checkCoordinates(tex, coordDims, function);
+Vec4<F> sampleImpl(const Texture& tex, const Sampler& sampler, const LookupPlan& plan, int coordDims,
+                   const Vec3<F>& c, const Vec3<F>* dx, const Vec3<F>* dy, const F* lod, const F* ref,
+                   const char* function) {
+  if (coordDims != plan.coordDims) throwCoordinates(tex.type(), plan.coordDims, coordDims, function);
   F clampedRef;
   if (ref != nullptr) {
     if (!isDepthFormat(tex.format())) {
@@ -1045,33 +1055,66 @@ Vec4<F> sampleImpl(const Texture& tex, const Sampler& sampler, int coordDims, co
       break;  // the address modes do not apply: taps beyond a face's edge come from its neighbour
     }
   }
-  if (lod != nullptr) return sampleAtLambda(tex, sampler, dims, p, layer, finalLambda(sampler, *lod), ref);
-  return sampleWithGradients(tex, sampler, dims, p, layer, gx, gy, ref);
+  if (lod != nullptr) {
+    return sampleAtLambda(tex, sampler, plan, dims, p, layer, finalLambda(sampler, *lod), ref);
+  }
+  return sampleWithGradients(tex, sampler, plan, dims, p, layer, gx, gy, ref);
+}
+
+// The plan of a texture and a sampler given separately, after validating the sampler (every lookup).
+inline LookupPlan checkedPlan(const Texture& tex, const Sampler& smp) {
+  smp.validate();
+  return planLookup(tex, smp);
 }
 
 }  // namespace detail::tex
 
-// ---- filtered sampling
-// ------------------------------------------------------------------------------------- Implicit LOD from the
-// 2x2 quad (fragment shaders; F = Float<N>, N a multiple of 4).
+// ---- filtered sampling ---------------------------------------------------------------------------------
+// Each function takes a texture and a sampler, validated at every call, or a SampledTexture, validated
+// once (sampled_texture.hpp); the two give the same bits.
+
+// Implicit LOD from the 2x2 quad (fragment shaders; F = Float<N>, N a multiple of 4).
+template <detail::tex::Coord C>
+Vec4<detail::tex::LaneOf<C>> sample(const SampledTexture& st, const C& coords,
+                                    const FragmentInput<detail::tex::LaneOf<C>>& in) {
+  using T = detail::tex::CoordTraits<C>;
+  const auto c = T::pad(coords);
+  const auto dx = detail::tex::dFdx3(in, c, T::kDims), dy = detail::tex::dFdy3(in, c, T::kDims);
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(st.texture(), st.sampler(), st.plan(), T::kDims, c,
+                                                         &dx, &dy, nullptr, nullptr, "sample");
+}
 template <detail::tex::Coord C>
 Vec4<detail::tex::LaneOf<C>> sample(const Texture& tex, const Sampler& smp, const C& coords,
                                     const FragmentInput<detail::tex::LaneOf<C>>& in) {
   using T = detail::tex::CoordTraits<C>;
   const auto c = T::pad(coords);
   const auto dx = detail::tex::dFdx3(in, c, T::kDims), dy = detail::tex::dFdy3(in, c, T::kDims);
-  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, T::kDims, c, &dx, &dy, nullptr, nullptr,
-                                                         "sample");
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, detail::tex::checkedPlan(tex, smp),
+                                                         T::kDims, c, &dx, &dy, nullptr, nullptr, "sample");
 }
 
 // Explicit gradients of the coordinates along window x and y (GLSL textureGrad).
+template <detail::tex::Coord C>
+Vec4<detail::tex::LaneOf<C>> sampleGrad(const SampledTexture& st, const C& coords, const C& dPdx,
+                                        const C& dPdy) {
+  using T = detail::tex::CoordTraits<C>;
+  const auto dx = T::pad(dPdx), dy = T::pad(dPdy);
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(st.texture(), st.sampler(), st.plan(), T::kDims,
+                                                         T::pad(coords), &dx, &dy, nullptr, nullptr,
+                                                         "sampleGrad");
+}
 template <detail::tex::Coord C>
 Vec4<detail::tex::LaneOf<C>> sampleGrad(const Texture& tex, const Sampler& smp, const C& coords,
                                         const C& dPdx, const C& dPdy) {
   using T = detail::tex::CoordTraits<C>;
   const auto dx = T::pad(dPdx), dy = T::pad(dPdy);
-  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, T::kDims, T::pad(coords), &dx, &dy,
-                                                         nullptr, nullptr, "sampleGrad");
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, detail::tex::checkedPlan(tex, smp),
+                                                         T::kDims, T::pad(coords), &dx, &dy, nullptr, nullptr,
+                                                         "sampleGrad");
+}
+template <detail::tex::Coord C>
+Vec4<detail::tex::LaneOf<C>> sample(const SampledTexture& st, const C& coords, const C& dPdx, const C& dPdy) {
+  return sampleGrad(st, coords, dPdx, dPdy);
 }
 template <detail::tex::Coord C>
 Vec4<detail::tex::LaneOf<C>> sample(const Texture& tex, const Sampler& smp, const C& coords, const C& dPdx,
@@ -1081,15 +1124,33 @@ Vec4<detail::tex::LaneOf<C>> sample(const Texture& tex, const Sampler& smp, cons
 
 // Explicit LOD (GLSL textureLod): lambda = lod + lodBias, clamped to [minLod, maxLod].
 template <detail::tex::Coord C>
+Vec4<detail::tex::LaneOf<C>> sampleLevel(const SampledTexture& st, const C& coords,
+                                         detail::tex::LaneOf<C> lod) {
+  using T = detail::tex::CoordTraits<C>;
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(st.texture(), st.sampler(), st.plan(), T::kDims,
+                                                         T::pad(coords), nullptr, nullptr, &lod, nullptr,
+                                                         "sampleLevel");
+}
+template <detail::tex::Coord C>
 Vec4<detail::tex::LaneOf<C>> sampleLevel(const Texture& tex, const Sampler& smp, const C& coords,
                                          detail::tex::LaneOf<C> lod) {
   using T = detail::tex::CoordTraits<C>;
-  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, T::kDims, T::pad(coords), nullptr, nullptr,
-                                                         &lod, nullptr, "sampleLevel");
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, detail::tex::checkedPlan(tex, smp),
+                                                         T::kDims, T::pad(coords), nullptr, nullptr, &lod,
+                                                         nullptr, "sampleLevel");
 }
 
-// ---- depth comparison: the filtered 0 / 1 results
-// ----------------------------------------------------------
+// ---- depth comparison: the filtered 0 / 1 results ------------------------------------------------------
+template <detail::tex::Coord C>
+detail::tex::LaneOf<C> sampleCompare(const SampledTexture& st, const C& coords, detail::tex::LaneOf<C> ref,
+                                     const FragmentInput<detail::tex::LaneOf<C>>& in) {
+  using T = detail::tex::CoordTraits<C>;
+  const auto c = T::pad(coords);
+  const auto dx = detail::tex::dFdx3(in, c, T::kDims), dy = detail::tex::dFdy3(in, c, T::kDims);
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(st.texture(), st.sampler(), st.plan(), T::kDims, c,
+                                                         &dx, &dy, nullptr, &ref, "sampleCompare")
+      .x;
+}
 template <detail::tex::Coord C>
 detail::tex::LaneOf<C> sampleCompare(const Texture& tex, const Sampler& smp, const C& coords,
                                      detail::tex::LaneOf<C> ref,
@@ -1097,8 +1158,19 @@ detail::tex::LaneOf<C> sampleCompare(const Texture& tex, const Sampler& smp, con
   using T = detail::tex::CoordTraits<C>;
   const auto c = T::pad(coords);
   const auto dx = detail::tex::dFdx3(in, c, T::kDims), dy = detail::tex::dFdy3(in, c, T::kDims);
-  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, T::kDims, c, &dx, &dy, nullptr, &ref,
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, detail::tex::checkedPlan(tex, smp),
+                                                         T::kDims, c, &dx, &dy, nullptr, &ref,
                                                          "sampleCompare")
+      .x;
+}
+template <detail::tex::Coord C>
+detail::tex::LaneOf<C> sampleCompareGrad(const SampledTexture& st, const C& coords,
+                                         detail::tex::LaneOf<C> ref, const C& dPdx, const C& dPdy) {
+  using T = detail::tex::CoordTraits<C>;
+  const auto dx = T::pad(dPdx), dy = T::pad(dPdy);
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(st.texture(), st.sampler(), st.plan(), T::kDims,
+                                                         T::pad(coords), &dx, &dy, nullptr, &ref,
+                                                         "sampleCompareGrad")
       .x;
 }
 template <detail::tex::Coord C>
@@ -1106,16 +1178,27 @@ detail::tex::LaneOf<C> sampleCompareGrad(const Texture& tex, const Sampler& smp,
                                          detail::tex::LaneOf<C> ref, const C& dPdx, const C& dPdy) {
   using T = detail::tex::CoordTraits<C>;
   const auto dx = T::pad(dPdx), dy = T::pad(dPdy);
-  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, T::kDims, T::pad(coords), &dx, &dy,
-                                                         nullptr, &ref, "sampleCompareGrad")
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, detail::tex::checkedPlan(tex, smp),
+                                                         T::kDims, T::pad(coords), &dx, &dy, nullptr, &ref,
+                                                         "sampleCompareGrad")
+      .x;
+}
+template <detail::tex::Coord C>
+detail::tex::LaneOf<C> sampleCompareLevel(const SampledTexture& st, const C& coords,
+                                          detail::tex::LaneOf<C> ref, detail::tex::LaneOf<C> lod) {
+  using T = detail::tex::CoordTraits<C>;
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(st.texture(), st.sampler(), st.plan(), T::kDims,
+                                                         T::pad(coords), nullptr, nullptr, &lod, &ref,
+                                                         "sampleCompareLevel")
       .x;
 }
 template <detail::tex::Coord C>
 detail::tex::LaneOf<C> sampleCompareLevel(const Texture& tex, const Sampler& smp, const C& coords,
                                           detail::tex::LaneOf<C> ref, detail::tex::LaneOf<C> lod) {
   using T = detail::tex::CoordTraits<C>;
-  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, T::kDims, T::pad(coords), nullptr, nullptr,
-                                                         &lod, &ref, "sampleCompareLevel")
+  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, detail::tex::checkedPlan(tex, smp),
+                                                         T::kDims, T::pad(coords), nullptr, nullptr, &lod,
+                                                         &ref, "sampleCompareLevel")
       .x;
 }
 

@@ -47,14 +47,17 @@ struct Sampler {
   void validate() const {
     if (!isValid()) throwInvalid();
   }
+  // Every test evaluated and combined with `&` rather than `&&`: one branch per lookup, not one per field.
   bool isValid() const {
     auto address = [](AddressMode m) { return unsigned(m) <= unsigned(AddressMode::MirrorClampToEdge); };
-    return unsigned(minFilter) <= unsigned(Filter::Linear) &&
-           unsigned(magFilter) <= unsigned(Filter::Linear) &&
-           unsigned(mipFilter) <= unsigned(MipFilter::Linear) && address(addressU) && address(addressV) &&
-           address(addressW) && unsigned(compareOp) <= unsigned(CompareOp::Always) && maxAnisotropy >= 1.0f &&
-           maxAnisotropy <= kMaxSamplerAnisotropy && lodBias >= -kMaxLodBias && lodBias <= kMaxLodBias &&
-           minLod == minLod && maxLod == maxLod && minLod <= maxLod;
+    const bool enums = (unsigned(minFilter) <= unsigned(Filter::Linear)) &
+                       (unsigned(magFilter) <= unsigned(Filter::Linear)) &
+                       (unsigned(mipFilter) <= unsigned(MipFilter::Linear)) & address(addressU) &
+                       address(addressV) & address(addressW) &
+                       (unsigned(compareOp) <= unsigned(CompareOp::Always));
+    const bool numbers = (maxAnisotropy >= 1.0f) & (maxAnisotropy <= kMaxSamplerAnisotropy) &
+                         (lodBias >= -kMaxLodBias) & (lodBias <= kMaxLodBias) & (minLod <= maxLod);
+    return enums & numbers;  // minLod <= maxLod is false when either is NaN
   }
   // The error for the first invalid field.
   [[noreturn]] void throwInvalid() const;

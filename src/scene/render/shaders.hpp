@@ -10,6 +10,8 @@
 //   per-vertex fog factor.
 #pragma once
 
+#include <optional>
+
 #include <tessera/math/mat.hpp>
 #include <tessera/math/vec.hpp>
 #include <tessera/pipeline/shader.hpp>
@@ -22,6 +24,7 @@
 #include <tessera/shading/pbr.hpp>
 #include <tessera/shading/tonemap.hpp>
 #include <tessera/texture/sample.hpp>
+#include <tessera/texture/sampled_texture.hpp>
 #include <tessera/texture/sampler.hpp>
 #include <tessera/texture/texture.hpp>
 
@@ -31,8 +34,8 @@ namespace tessera::scene::render {
 
 // A material's texture as the shaders sample it.
 struct TextureSlot {
-  const Texture* texture = nullptr;  // null: no texture (the factor alone)
-  Sampler sampler;
+  // The texture with its sampler, checked once for the draw; empty: no texture (the factor alone).
+  std::optional<SampledTexture> texture;
   int texCoord = 0;          // 0 or 1
   bool transformed = false;  // KHR_texture_transform
   Mat3f transform = Mat3f::identity();
@@ -94,7 +97,7 @@ Vec4<F> sampleSlot(const TextureSlot& slot, const Vec2<F>& uv0, const Vec2<F>& u
                    const FragmentInput<F>& in) {
   Vec2<F> uv = slot.texCoord == 1 ? uv1 : uv0;
   if (slot.transformed) uv = (slot.transform * Vec3<F>(uv.x, uv.y, F(1.0f))).xy();
-  return sample(*slot.texture, slot.sampler, uv, in);
+  return sample(*slot.texture, uv, in);
 }
 
 // The fog factor at world position P: the table's or fog's law, at fog.distance's distance.

@@ -9,9 +9,9 @@ TextureSlot TextureCache::slot(const TextureRef& ref, bool srgb) {
   if (st.image < 0) return s;
   std::unique_ptr<Texture>& tex = textures_[{ref.texture, srgb}];
   if (!tex) tex = std::make_unique<Texture>(makeTexture(scene_.images[size_t(st.image)], srgb));
-  s.texture = tex.get();
-  s.sampler = st.sampler.toSampler();
-  if (s.sampler.mipFilter != MipFilter::None) s.sampler.maxAnisotropy = maxAnisotropy_;
+  Sampler sampler = st.sampler.toSampler();
+  if (sampler.mipFilter != MipFilter::None) sampler.maxAnisotropy = maxAnisotropy_;
+  s.texture.emplace(*tex, sampler);
   s.texCoord = ref.texCoord;
   if (ref.transform) {
     s.transformed = true;
