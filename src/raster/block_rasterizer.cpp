@@ -128,16 +128,12 @@ template <int N> const SpanOffsets<N>& SpanOffsets<N>::get(const int64_t stepX[3
 
 namespace {
 
-// The lanes of span bits from a block's coverage: quad q takes bits
-// 2q, 2q + 1 of `row` and of the row below.
-template <int N> uint32_t spanCoverage(uint64_t mask, int shift) {
-  uint32_t c = 0;
-  for (int q = 0; q < N / 4; ++q) {
-    const uint32_t top = uint32_t(mask >> (shift + 2 * q)) & 3u;
-    const uint32_t bottom = uint32_t(mask >> (shift + 2 * q + kBlockSize)) & 3u;
-    c |= (top | bottom << 2) << (4 * q);
-  }
-  return c;
+// The lanes of an 8-lane span from a block's coverage: quad q (q = 0, 1)
+// takes bits 2q, 2q + 1 of the row at `shift` and of the row below, as its
+// lanes (0,0), (1,0), (0,1), (1,1).
+uint32_t spanCoverage8(uint64_t mask, int shift) {
+  const uint32_t top = uint32_t(mask >> shift) & 0xfu, bottom = uint32_t(mask >> (shift + kBlockSize)) & 0xfu;
+  return (top & 3u) | (bottom & 3u) << 2 | (top & 0xcu) << 2 | (bottom & 0xcu) << 4;
 }
 
 // The blocks and pixels of r that a triangle covers, counted as the block
@@ -295,6 +291,8 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
     edgeInside[i] = e.lo >= minInside[i];
   }
   const bool inside = edgeInside[0] && edgeInside[1] && edgeInside[2];
+  const bool singleBlock = (r.x0 & ~(kBlockSize - 1)) == ((r.x1 - 1) & ~(kBlockSize - 1)) &&
+                           (r.y0 & ~(kBlockSize - 1)) == ((r.y1 - 1) & ~(kBlockSize - 1));
 
   const bool useHiZ = hiz && backend.hierarchicalZ();
   DepthRange range{};
@@ -378,8 +376,10 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
       // The block's pixels inside r.
       const int x0 = std::max(bx, r.x0), x1 = std::min(bx + kBlockSize, r.x1);
       const int y0 = std::max(by, r.y0), y1 = std::min(by + kBlockSize, r.y1);
-      bool outside = false, blockInside = true;
-      for (int i = 0; i < 3 && !outside; ++i) {
+      // Where r lies in one block, the block's pixels are r's, whose edge
+      // ranges were judged above: r is inside every edge or crosses one.
+      bool outside = false, blockInside = singleBlock ? inside : true;
+      for (int i = 0; i < 3 && !outside && !singleBlock; ++i) {
         if (edgeInside[i]) continue;
         const setup::TriangleSetup::EdgeRange e = t.edgeRange(i, {x0, y0, x1, y1});
         outside = e.hi < minInside[i];
@@ -445,8 +445,8 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
             // At 16 lanes a row with one half empty (most rows of small
             // triangles) runs the other half at 8: the same bits, half the lanes.
             const int shift = (qy - by) * kBlockSize;
-            const uint32_t left = whole ? 0xffu : spanCoverage<8>(mask, shift);
-            const uint32_t right = whole ? 0xffu : spanCoverage<8>(mask, shift + 4);
+            const uint32_t left = whole ? 0xffu : spanCoverage8(mask, shift);
+            const uint32_t right = whole ? 0xffu : spanCoverage8(mask, shift + 4);
             if (laneWidth == 16 && left && right) {
               shadeSpan<16>(withFlat(in16, flat16), offsets16.get(stepX, stepY), spanRow, spansInterpolate,
                             bx, qy, left | (right << 8), in16, backend);
