@@ -704,28 +704,57 @@ class DrawContext {
   CulledGroup cullGroup(const PendingTriangle* group, int count, PipelineStats& stats) const {
     CulledGroup out;
     const size_t stride = size_t(layout_.floatCount);
-    alignas(64) float clip[3][4][kCullLanes];
+    const float* position[3][kCullLanes];  // vertex k of triangle g: its clip x, y, z, w
     uint32_t eligible = 0;
     for (int g = 0; g < count; ++g) {
       const uint32_t* slot = group[g].slot;
       if (rejectedByFrustum(slot) || planesToClip(slot)) continue;
       const float* v[3];
-      for (int k = 0; k < 3; ++k) {
-        v[k] = scratch_.shaded.data() + size_t(slot[k]) * stride;
-        for (int c = 0; c < 4; ++c) clip[k][c][g] = v[k][c];
-      }
+      for (int k = 0; k < 3; ++k) v[k] = position[k][g] = scratch_.shaded.data() + size_t(slot[k]) * stride;
       if (positiveW(v)) eligible |= 1u << g;
     }
     if (!eligible) return out;
     // Lanes without a triangle compute the first one's again.
+    const int first = std::countr_zero(eligible);
+    for (int g = 0; g < kCullLanes; ++g) {
+      if (!((eligible >> g) & 1u)) {
+        for (int k = 0; k < 3; ++k) position[k][g] = position[k][first];
+      }
+    }
     using F = Float<kCullLanes>;
     using I = simd::Int<kCullLanes>;
-    const auto live = simd::Mask<kCullLanes>::fromBits(eligible);
-    const int first = std::countr_zero(eligible);
+    static_assert(kCullLanes == 16, "the shuffles below take 16 lanes");
+    using V4 = simd::detail::VectorOf<float, 4>;
+    using V8 = simd::detail::VectorOf<float, 8>;
     setup::ClipTriangles<kCullLanes> lanes;
     for (int k = 0; k < 3; ++k) {
-      F* const out[4] = {&lanes.x[k], &lanes.y[k], &lanes.z[k], &lanes.w[k]};
-      for (int c = 0; c < 4; ++c) *out[c] = simd::select(live, F::load(clip[k][c]), F(clip[k][c][first]));
+      // Each vertex's (x, y, z, w) as one 16-byte load, four triangles to a vector, then shuffled into
+      // one vector per coordinate: fewer operations than a float at a time, and no store to reload.
+      V4 q[kCullLanes];
+      for (int g = 0; g < kCullLanes; ++g) std::memcpy(&q[g], position[k][g], sizeof(V4));
+      F::Vec quads[4];
+      for (int j = 0; j < 4; ++j) {
+        const V8 lo = __builtin_shufflevector(q[4 * j], q[4 * j + 1], 0, 1, 2, 3, 4, 5, 6, 7);
+        const V8 hi = __builtin_shufflevector(q[4 * j + 2], q[4 * j + 3], 0, 1, 2, 3, 4, 5, 6, 7);
+        quads[j] = __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+      }
+      // Triangles 0-7 and 8-15 as x and y, z and w; then each coordinate of all 16.
+      const F::Vec xyA = __builtin_shufflevector(quads[0], quads[1], 0, 4, 8, 12, 16, 20, 24, 28, 1, 5, 9, 13,
+                                                 17, 21, 25, 29);
+      const F::Vec zwA = __builtin_shufflevector(quads[0], quads[1], 2, 6, 10, 14, 18, 22, 26, 30, 3, 7, 11,
+                                                 15, 19, 23, 27, 31);
+      const F::Vec xyB = __builtin_shufflevector(quads[2], quads[3], 0, 4, 8, 12, 16, 20, 24, 28, 1, 5, 9, 13,
+                                                 17, 21, 25, 29);
+      const F::Vec zwB = __builtin_shufflevector(quads[2], quads[3], 2, 6, 10, 14, 18, 22, 26, 30, 3, 7, 11,
+                                                 15, 19, 23, 27, 31);
+      lanes.x[k] = F::fromVector(
+          __builtin_shufflevector(xyA, xyB, 0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23));
+      lanes.y[k] = F::fromVector(
+          __builtin_shufflevector(xyA, xyB, 8, 9, 10, 11, 12, 13, 14, 15, 24, 25, 26, 27, 28, 29, 30, 31));
+      lanes.z[k] = F::fromVector(
+          __builtin_shufflevector(zwA, zwB, 0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23));
+      lanes.w[k] = F::fromVector(
+          __builtin_shufflevector(zwA, zwB, 8, 9, 10, 11, 12, 13, 14, 15, 24, 25, 26, 27, 28, 29, 30, 31));
     }
     out.snapped = setup::snapTriangles(setup_, lanes);
     const I result = out.snapped.result;
