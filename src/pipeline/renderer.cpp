@@ -323,13 +323,18 @@ class DrawContext {
     // In chunks spread over the threads: a million-triangle draw has 3 M
     // indices. Chunks mark shared vertices alike, as relaxed atomic stores of
     // the same value (plain byte stores on x86-64).
-    auto mark = [&](auto index, uint32_t from, uint32_t to) {
+    // The loop reads only locals: a byte store may alias anything, so members and captures read in it
+    // would be loaded again after every store.
+    const int64_t baseVertex = args_.baseVertex;
+    const uint32_t minVertex = extent_.minVertex;
+    auto mark = [base, first, baseVertex, minVertex, state](auto index, uint32_t from, uint32_t to) {
       using Index = decltype(index);
+      const std::byte* const indices = base + first * sizeof(Index);
       for (uint32_t i = from; i < to; ++i) {
         Index v;
-        std::memcpy(&v, base + (first + i) * sizeof(Index), sizeof(Index));
-        const uint32_t vertex = uint32_t(int64_t(v) + args_.baseVertex);
-        std::atomic_ref<uint8_t>(state[vertex - extent_.minVertex]).store(kNeeded, std::memory_order_relaxed);
+        std::memcpy(&v, indices + uint64_t(i) * sizeof(Index), sizeof(Index));
+        const uint32_t vertex = uint32_t(int64_t(v) + baseVertex);
+        std::atomic_ref<uint8_t>(state[vertex - minVertex]).store(kNeeded, std::memory_order_relaxed);
       }
     };
     auto markChunk = [&](uint32_t chunk, int) {
