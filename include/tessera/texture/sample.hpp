@@ -6,7 +6,9 @@
 // Coordinates by texture type: 1D takes F s; 2D takes Vec2<F> (s, t); 3D takes Vec3<F> (s, t, r);
 // 2D arrays take Vec3<F> (s, t, layer), layer = clamp(floor(layer + 0.5), 0, layers - 1); cube maps
 // take a direction Vec3<F> (rx, ry, rz). A coordinate type that does not fit the texture throws
-// tessera::Error(InvalidArgument), as does an invalid sampler (Sampler::validate()).
+// tessera::Error(InvalidArgument), as does an invalid sampler (Sampler::validate()). Every function below
+// also takes a SampledTexture (sampled_texture.hpp) in place of (tex, smp): the pair checked once, the
+// same bits.
 //
 //   sample(tex, smp, coords, in)             implicit LOD from the fragment quad's derivatives
 //                                            (FragmentInput::dFdx / dFdy, coarse: one LOD per quad)
@@ -357,8 +359,8 @@ using V = simd::Int<16>::Vec;
        _mm512_cmpge_epu32_mask(__m512i(oy), _mm512_set1_epi32(height - 3))) != 0) {
     return false;
   }
-  // With repeat on power-of-two sizes the pitch is the width, a power of two: a shift, not the multiply's
-  // ten-cycle latency on the way to the loads.
+  // With repeat on power-of-two sizes the pitch is the width, a power of two: a shift instead of a
+  // multiply on the way to the loads.
   const V origin = (lv.repeatPow2 ? oy << std::countr_zero(unsigned(lv.pitch)) : oy * lv.pitch) + ox;
   const size_t rowBytes = size_t(lv.pitch) * 4;
   const uint8_t* base = lv.base;
