@@ -323,8 +323,8 @@ class DrawContext {
     // In chunks spread over the threads: a million-triangle draw has 3 M
     // indices. Chunks mark shared vertices alike, as relaxed atomic stores of
     // the same value (plain byte stores on x86-64).
-    // The loop reads only locals: a byte store may alias anything, so members and captures read in it
-    // would be loaded again after every store.
+    // The loop reads copies captured here, not members: a byte store may alias anything, so every value
+    // it reads is loaded again after each store, and a member costs a chain of loads through `this`.
     const int64_t baseVertex = args_.baseVertex;
     const uint32_t minVertex = extent_.minVertex;
     auto mark = [base, first, baseVertex, minVertex, state](auto index, uint32_t from, uint32_t to) {
