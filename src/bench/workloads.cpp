@@ -310,12 +310,15 @@ struct TexturedVertexShader {
 };
 
 // The fragment colour is the filtered texel (glpeer's FS_TEX: texture(u_tex, v_uv)); the texture and its
-// sampler are bound once, as a descriptor is.
+// sampler are bound once, as a descriptor is. The texel goes to the RGBA8 target as the RGBA8 word it is
+// filtered in (sampleUnorm8, kColor0Unorm8): the same bytes as sample()'s floats stored, without the
+// conversion to float and back.
 struct TexturedFragmentShader {
   static constexpr bool kReadsFragCoord = false;
+  static constexpr bool kColor0Unorm8 = true;
   SampledTexture texture;
   template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
-    out.colors[0] = sample(texture, Vec2<F>(in.varyings[0], in.varyings[1]), in);
+    out.color0Unorm8 = sampleUnorm8(texture, Vec2<F>(in.varyings[0], in.varyings[1]), in);
   }
 };
 

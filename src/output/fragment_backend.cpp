@@ -4,6 +4,8 @@
 #include <bit>
 #include <limits>
 
+#include <tessera/pipeline/unorm8_color.hpp>
+
 #include "output/blend.hpp"
 #include "output/depth_stencil.hpp"
 #include "output/fragment_backend_spans.hpp"
@@ -35,6 +37,7 @@ FragmentBackend::FragmentBackend(const Framebuffer& fb, const PipelineState& sta
       fast_(fast) {
   earlyTests_ = !shaders.table->mayDiscard && !shaders.table->writesDepth;
   readsFragCoord_ = shaders.table->readsFragCoord;
+  color0Unorm8_ = shaders.table->color0Unorm8;
   const DepthStencilTarget* ds = fb.depthStencil;
   stencilActive_ = ds && state.stencil.enable && hasStencil(ds->format());
   depthStencilActive_ = ds && (state.depth.testEnable || stencilActive_);
@@ -255,6 +258,7 @@ void FragmentBackend::shadeQuad(int qx, int qy, uint32_t coverage, FragmentInput
   FragmentOutput<FragmentLanes> out;
   out.depth = readsDepth_ ? z : FragmentLanes(std::numeric_limits<float>::quiet_NaN());
   shaders_.table->fragment(shaders_.fragmentShader, in, out);
+  if (shaders_.table->color0Unorm8) out.colors[0] = unpackUnorm8(out.color0Unorm8);
   ++stats_.quadsShaded;
   stats_.fragmentsShaded += uint64_t(std::popcount(live));
 

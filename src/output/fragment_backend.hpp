@@ -202,6 +202,7 @@ class alignas(64) FragmentBackend {
   bool hierarchicalZ_ = false;
   bool earlyTests_ = true;
   bool readsFragCoord_ = true;
+  bool color0Unorm8_ = false;  // the shader writes colour 0 in FragmentOutput::color0Unorm8
   bool readsDepth_ = true;
   bool depthStencilActive_ = false;
   bool stencilActive_ = false;

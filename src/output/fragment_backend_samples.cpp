@@ -5,6 +5,8 @@
 #include <bit>
 #include <limits>
 
+#include <tessera/pipeline/unorm8_color.hpp>
+
 #include "output/blend.hpp"
 #include "output/fragment_backend.hpp"
 
@@ -60,6 +62,7 @@ void FragmentBackend::shadeQuadSamples(int qx, int qy, const uint32_t sampleMask
   FragmentOutput<FragmentLanes> out;
   out.depth = readsDepth_ ? zCentre : FragmentLanes(std::numeric_limits<float>::quiet_NaN());
   shaders_.table->fragment(shaders_.fragmentShader, in, out);
+  if (shaders_.table->color0Unorm8) out.colors[0] = unpackUnorm8(out.color0Unorm8);
   ++stats_.quadsShaded;
   stats_.fragmentsShaded += uint64_t(std::popcount(pixels));
 

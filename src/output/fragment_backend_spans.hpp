@@ -42,6 +42,7 @@ inline void FragmentBackend::shadeSpanInline(int qx, int qy, uint32_t coverage, 
     }
   }();
   for (int t = 0; t < clearedColors_; ++t) out.colors[size_t(t)] = Vec4<F>();
+  if (color0Unorm8_) out.color0Unorm8 = simd::Int<N>(0);
   out.discarded = simd::MaskOf<F>();
   out.depth = readsDepth_ ? z : F(std::numeric_limits<float>::quiet_NaN());
   if constexpr (N == 8) {
@@ -109,16 +110,20 @@ inline void FragmentBackend::writeSpanColors(int qx, int qy, uint32_t live,
     uint32_t* const row0 = pixels.at(qx, qy);
     uint32_t* const row1 = row0 + pixels.pitch;
     Vec4<F> color = out.colors[size_t(target.output)];
+    // Colour 0 of a shader that writes it as RGBA8 words: stored as they are (the bytes pack() gives for
+    // their floats), unpacked only to blend.
+    const bool givenWords = color0Unorm8_ && target.output == 0;
     if (target.blend == SpanTarget::Blend::Off && live == kAllLanes && target.writeBytes == ~0u) {
       // Every byte of the span is overwritten: the stored words are not needed.
-      L::scatter(row0, row1, span::pack<N>(color));
+      L::scatter(row0, row1, givenWords ? span::asWords<N>(out.color0Unorm8) : span::pack<N>(color));
       continue;
     }
     const typename L::Words old = L::gather(row0, row1);
     typename L::Words packed;
     if (target.blend == SpanTarget::Blend::Off) {
-      packed = span::pack<N>(color);
+      packed = givenWords ? span::asWords<N>(out.color0Unorm8) : span::pack<N>(color);
     } else {
+      if (givenWords) color = unpackUnorm8(out.color0Unorm8);
       BlendSources<F> s;
       s.src = span::clamp01(color);
       s.dst = {span::channel<N>(old, 0), span::channel<N>(old, 1), span::channel<N>(old, 2),

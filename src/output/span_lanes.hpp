@@ -19,6 +19,7 @@
 #include <tessera/math/vec.hpp>
 #include <tessera/pipeline/resources.hpp>
 #include <tessera/pipeline/state.hpp>
+#include <tessera/pipeline/unorm8_color.hpp>
 #include <tessera/simd/lanes.hpp>
 
 #include "output/hierarchical_z.hpp"
@@ -216,37 +217,21 @@ template <class F> Vec4<F> clamp01(const Vec4<F>& c) {
 // The RGBA8 conversions per lane, for any N (the quad path uses N = 4).
 template <int N> using WordsOf = simd::detail::VectorOf<uint32_t, N>;
 
-// Channel c of RGBA8 pixels as floats: byte / 255.0f (ColorTarget::read), the same
-// bits without the division (unorm8ToFloat).
-template <int N> Float<N> channel(WordsOf<N> w, int c) {
-  using V = typename Float<N>::Vec;
-  const auto bytes = simd::detail::VectorOf<int32_t, N>((w >> uint32_t(8 * c)) & 0xffu);
-  return unorm8ToFloat(Float<N>::fromVector(__builtin_convertvector(bytes, V)));
+// The conversions of pipeline/unorm8_color.hpp on the spans' raw word vectors.
+template <int N> simd::Int<N> asInt(WordsOf<N> w) {
+  return simd::Int<N>::fromVector(std::bit_cast<typename simd::Int<N>::Vec>(w));
 }
+template <int N> WordsOf<N> asWords(simd::Int<N> w) { return std::bit_cast<WordsOf<N>>(w.v); }
 
-// ColorTarget::write's float -> UNorm8 rule per lane: 0 for NaN and c <= 0,
-// 255 from 1 up, else floor(255 c + 0.5). Clamping 255 c + 0.5 to [0, 255]
-// and truncating gives those bytes: c <= 0 leaves at most 0.5, c >= 1 at
-// least 255.5, and max(NaN, 0) is 0 (simd::max keeps its second operand
-// unless the first is greater); in between, truncation is floor.
-template <int N> WordsOf<N> toUNorm8(Float<N> c) {
-  const Float<N> scaled = c * Float<N>(255.0f) + Float<N>(0.5f);
-  const Float<N> v = simd::clamp(scaled, Float<N>(0.0f), Float<N>(255.0f));
-  return WordsOf<N>(__builtin_convertvector(v.v, simd::detail::VectorOf<int32_t, N>));
-}
+// Channel c of RGBA8 pixels as floats: byte / 255.0f (ColorTarget::read), the same bits without the
+// division.
+template <int N> Float<N> channel(WordsOf<N> w, int c) { return unorm8Channel(asInt<N>(w), c); }
 
-// toUNorm8 of a c known to lie in [0, 1 + 2^-22] (not NaN): 255 c + 0.5 then
-// lies in [0.5, 256), where truncation alone gives toUNorm8's byte (its clamp
-// to 255 changes only values that truncate to 255).
-template <int N> WordsOf<N> toUNorm8InRange(Float<N> c) {
-  const Float<N> scaled = c * Float<N>(255.0f) + Float<N>(0.5f);
-  return WordsOf<N>(__builtin_convertvector(scaled.v, simd::detail::VectorOf<int32_t, N>));
+// ColorTarget::write's float -> UNorm8 rule per lane (unorm8Byte), four channels to a word.
+template <int N> WordsOf<N> pack(const Vec4<Float<N>>& c) { return asWords<N>(packUnorm8<N>(c)); }
+// pack of four channels that each lie in [0, 1 + 2^-22] (unorm8ByteInRange).
+template <int N> WordsOf<N> packInRange(const Vec4<Float<N>>& c) {
+  return asWords<N>(packUnorm8<N, unorm8ByteInRange<N>>(c));
 }
-
-template <int N, WordsOf<N> (*convert)(Float<N>) = toUNorm8<N>> WordsOf<N> pack(const Vec4<Float<N>>& c) {
-  return convert(c.x) | (convert(c.y) << 8u) | (convert(c.z) << 16u) | (convert(c.w) << 24u);
-}
-// pack of four channels that each lie in [0, 1 + 2^-22].
-template <int N> WordsOf<N> packInRange(const Vec4<Float<N>>& c) { return pack<N, toUNorm8InRange<N>>(c); }
 
 }  // namespace tessera::output::span

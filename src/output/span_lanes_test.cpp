@@ -1,5 +1,6 @@
-// The fast path's RGBA8 conversions per lane (span::toUNorm8, span::pack,
-// span::channel) against the reference path's, ColorTarget::write and read:
+// The RGBA8 conversions per lane (unorm8Byte, packUnorm8 and unorm8Channel of
+// pipeline/unorm8_color.hpp, as span::pack and span::channel give them to the
+// fast path) against the reference path's, ColorTarget::write and read:
 // the same bytes and floats for every input class (NaN, infinities, signed
 // zeros, subnormals, the rounding ties k + 0.5 over 255 and their
 // neighbours, and a sweep over all float bit patterns), and the D32F depth
@@ -52,16 +53,16 @@ template <int N> void expectBytesOfTheReference(const std::vector<float>& inputs
   for (size_t i = 0; i < inputs.size(); i += N) {
     Float<N> c;
     for (int k = 0; k < N; ++k) c.set(k, inputs[std::min(i + size_t(k), inputs.size() - 1)]);
-    const span::WordsOf<N> bytes = span::toUNorm8<N>(c);
+    const simd::Int<N> bytes = unorm8Byte<N>(c);
     for (int k = 0; k < N; ++k) {
       const float x = c[k];
-      ASSERT_EQ(bytes[k], referenceByte(x))
+      ASSERT_EQ(uint32_t(bytes[k]), referenceByte(x))
           << "N = " << N << ", c = " << x << " (bits 0x" << std::hex << std::bit_cast<uint32_t>(x) << ")";
     }
   }
 }
 
-TEST(SpanLanes, ToUNorm8GivesColorTargetWritesBytesForEveryInputClass) {
+TEST(SpanLanes, Unorm8ByteGivesColorTargetWritesBytesForEveryInputClass) {
   const std::vector<float> inputs = conversionInputs();
   expectBytesOfTheReference<4>(inputs);
   expectBytesOfTheReference<8>(inputs);
@@ -71,7 +72,7 @@ TEST(SpanLanes, ToUNorm8GivesColorTargetWritesBytesForEveryInputClass) {
 // Without its clamp, for the values it is given: [0, 1 + 2^-22] (the "over"
 // blend's results). Every rounding tie's neighbourhood of the test inputs, the
 // floats next to 1, and every 1021st bit pattern below 1.
-TEST(SpanLanes, ToUNorm8InRangeGivesToUNorm8sBytesForItsRange) {
+TEST(SpanLanes, Unorm8ByteInRangeGivesUnorm8BytesBytesForItsRange) {
   std::vector<float> inputs;
   for (const float x : conversionInputs()) {
     if (x >= 0.0f && x <= 1.0f + 0x1p-22f) inputs.push_back(x);
@@ -82,7 +83,7 @@ TEST(SpanLanes, ToUNorm8InRangeGivesToUNorm8sBytesForItsRange) {
   for (size_t i = 0; i < inputs.size(); i += 16) {
     Float<16> c;
     for (int k = 0; k < 16; ++k) c.set(k, inputs[std::min(i + size_t(k), inputs.size() - 1)]);
-    const span::WordsOf<16> fast = span::toUNorm8InRange<16>(c), clamped = span::toUNorm8<16>(c);
+    const simd::Int<16> fast = unorm8ByteInRange<16>(c), clamped = unorm8Byte<16>(c);
     for (int k = 0; k < 16; ++k) {
       ASSERT_EQ(fast[k], clamped[k]) << "c = " << c[k] << " (bits 0x" << std::hex
                                      << std::bit_cast<uint32_t>(c[k]) << ")";
@@ -91,6 +92,26 @@ TEST(SpanLanes, ToUNorm8InRangeGivesToUNorm8sBytesForItsRange) {
   Vec4<Float<16>> four;
   four.x = four.y = four.z = four.w = Float<16>(1.0f + 0x1p-22f);
   EXPECT_EQ(span::packInRange<16>(four)[0], 0xffffffffu);
+}
+
+// What FragmentOutput::color0Unorm8 relies on: a word read as floats and stored again is the same word,
+// for every byte value in every channel and at every width.
+template <int N> void expectWordsSurviveUnpackAndPack() {
+  for (int first = 0; first < 256; first += N) {
+    simd::Int<N> w;
+    for (int k = 0; k < N; ++k) {
+      const uint32_t b = uint32_t(first + k);
+      w.set(k, int32_t(b | ((255u - b) << 8) | (((b * 7u) & 255u) << 16) | (((b * 13u) & 255u) << 24)));
+    }
+    const simd::Int<N> back = packUnorm8<N>(unpackUnorm8<N>(w));
+    for (int k = 0; k < N; ++k) ASSERT_EQ(back[k], w[k]) << "N = " << N << ", byte " << first + k;
+  }
+}
+
+TEST(SpanLanes, UnpackThenPackGivesEveryRgba8WordBack) {
+  expectWordsSurviveUnpackAndPack<4>();
+  expectWordsSurviveUnpackAndPack<8>();
+  expectWordsSurviveUnpackAndPack<16>();
 }
 
 TEST(SpanLanes, PackPutsEachChannelInItsByteAndChannelReadsItBackAsColorTargetRead) {

@@ -1138,5 +1138,80 @@ TEST(SampledTexture, ChecksTheSamplerOnceAndKeepsItsOwnCopy) {
               ErrorCode::InvalidArgument, "cube texture takes 3");
 }
 
+// ---- sampleUnorm8: the lookup as RGBA8 words
+// ---------------------------------------------------------------------------------
+
+// sampleUnorm8 gives the bytes packUnorm8 makes of sample()'s floats, in both forms and at every width of
+// whole quads, for the paths a lookup can take: RGBA8 words in a level pair (its 4x4 windows and its
+// gathers), in one level or through selectLevels, BC1 words, float texels (sRGB, RGBA32F beyond [0, 1]
+// and NaN), a 2D array, a cube map and anisotropic probes. Two kinds of quads: the random inputs, and
+// quads of smooth coordinates (a plane at scales from 1/4 to 64 texels per pixel) as a rasterizer gives.
+TEST(SampleUnorm8, GivesThePackedBytesOfSampleOnEveryPath) {
+  Texture rgba = noiseTexture({TextureType::Tex2D, TextureFormat::RGBA8_UNorm, 256, 128, 1, 1, 0});
+  rgba.generateMipmaps();
+  const Texture oneLevel = noiseTexture({TextureType::Tex2D, TextureFormat::RGBA8_UNorm, 16, 16, 1, 1, 1});
+  const Texture bc1 = noiseTexture({TextureType::Tex2D, TextureFormat::BC1_UNorm, 16, 8, 1, 1, 0});
+  const Texture srgb = noiseTexture({TextureType::Tex2D, TextureFormat::SRGB8_A8, 17, 9, 1, 1, 0});
+  const Texture array = noiseTexture({TextureType::Tex2DArray, TextureFormat::RGBA8_UNorm, 8, 8, 1, 5, 0});
+  const Texture cube = noiseTexture({TextureType::Cube, TextureFormat::RGBA8_UNorm, 8, 8, 1, 1, 0});
+  Texture wide = Texture::make2D(TextureFormat::RGBA32_Float, 4, 4, 1);
+  for (int y = 0; y < 4; ++y) {
+    for (int x = 0; x < 4; ++x) {
+      const float v = float(x * 4 + y) / 7.0f - 0.6f;  // -0.6 .. 1.54
+      wide.setTexel(0, x, y, 0, {v, 1.0f - v, y == 2 && x == 1 ? std::nanf("") : v * v, 0.5f});
+    }
+  }
+  const Sampler samplers[] = {
+      Sampler::trilinear(AddressMode::Repeat), Sampler::trilinear(AddressMode::ClampToEdge),
+      Sampler::bilinear(AddressMode::MirroredRepeat), Sampler::nearest(AddressMode::Repeat),
+      Sampler::trilinear(AddressMode::Repeat, 4.0f)};
+
+  // The words of one lookup per lane, and packUnorm8 of its floats, both ways.
+  const auto expectPacked = [&]<int N>(const char* what, const Texture& t, const Sampler& smp,
+                                       const auto& coords) {
+    const SampledTexture st(t, smp);
+    FragmentInput<Float<N>> fragment{};
+    using C = std::decay_t<decltype(coords)>;
+    const C& c = coords;
+    const simd::Int<N> expected = packUnorm8(sample(st, c, fragment));
+    const simd::Int<N> bound = sampleUnorm8(st, c, fragment), apart = sampleUnorm8(t, smp, c, fragment);
+    for (int i = 0; i < N; ++i) {
+      ASSERT_EQ(uint32_t(bound[i]), uint32_t(expected[i])) << what << ", " << N << " lanes, lane " << i;
+      ASSERT_EQ(uint32_t(apart[i]), uint32_t(expected[i])) << what << ", " << N << " lanes, lane " << i;
+    }
+  };
+  const auto in = makeInputs();
+  const auto everyWidth = [&]<int N>(const Sampler& smp) {
+    for (int at = 0; at < kCount; at += N) {
+      std::array<Float<N>, kInputs> a;
+      for (int k = 0; k < kInputs; ++k) a[size_t(k)] = loadLanes<Float<N>>(in[size_t(k)], at);
+      const Vec2<Float<N>> c(a[0] * Float<N>(0.01f), a[1] * Float<N>(0.05f));
+      for (const Texture* t : std::array<const Texture*, 5>{&rgba, &oneLevel, &bc1, &srgb, &wide}) {
+        expectPacked.template operator()<N>("2D", *t, smp, c);
+      }
+      expectPacked.template operator()<N>("2D array", array, smp, Vec3<Float<N>>(c.x, c.y, a[2]));
+      expectPacked.template operator()<N>("cube", cube, smp, Vec3<Float<N>>(a[0], a[1], a[2]));
+    }
+    // Smooth quads: lane i of quad q at pixel (2 q + (i & 1), (i >> 1) & 1) of a row, on a sheared plane.
+    for (int level = -2; level <= 6; ++level) {
+      const float scale = std::ldexp(1.0f, level) / 256.0f;
+      for (int row = 0; row < 40; row += 3) {
+        Vec2<Float<N>> c;
+        for (int i = 0; i < N; ++i) {
+          const float x = float(2 * (i / 4) + (i & 1) + 5 * row), y = float(((i >> 1) & 1) + row);
+          c.x.set(i, (x + 0.3f * y) * scale + 0.01f * float(row));
+          c.y.set(i, (0.7f * y - 0.2f * x) * scale * 2.0f);
+        }
+        expectPacked.template operator()<N>("smooth 2D", rgba, smp, c);
+      }
+    }
+  };
+  for (const Sampler& smp : samplers) {
+    everyWidth.template operator()<4>(smp);
+    everyWidth.template operator()<8>(smp);
+    everyWidth.template operator()<16>(smp);
+  }
+}
+
 }  // namespace
 }  // namespace tessera

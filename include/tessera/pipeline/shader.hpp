@@ -11,7 +11,9 @@
 // that moves the depth test after shading), and `kReadsFragCoord` (default
 // true; a shader that never reads FragmentInput::fragCoord may say false, and
 // the pipeline then does not compute it: such a shader that reads it anyway
-// sees NaN in every component and lane, on every path).
+// sees NaN in every component and lane, on every path), and `kColor0Unorm8`
+// (default false; a shader that says true writes colour 0 as RGBA8 words in
+// FragmentOutput::color0Unorm8 instead of colors[0]).
 //
 // F is simd::Float<N>: the pipeline runs each shader on N invocations at once,
 // with lanes that are inactive (outside the primitive, or 2x2-quad helpers)
@@ -72,6 +74,11 @@ template <class F> struct FragmentInput {
 
 template <class F> struct FragmentOutput {
   std::array<Vec4<F>, kMaxColorTargets> colors{};
+  // Colour 0 as RGBA8 words (r in the low byte; pipeline/unorm8_color.hpp), read instead of colors[0]
+  // when the shader declares kColor0Unorm8: the pipeline takes it as the colour unpackUnorm8(color0Unorm8).
+  // An RGBA8 target without blending stores the words as they are, so a texel from sampleUnorm8 reaches
+  // it without a conversion to float and back; blending and other formats see the unpacked floats.
+  simd::IntOf<F> color0Unorm8{};
   // On entry the fragment's window depth where the draw reads depth (a depth or stencil test,
   // kWritesDepth, kReadsFragCoord), else NaN; read back when the shader declares kWritesDepth.
   F depth;
@@ -108,6 +115,7 @@ struct ShaderTable {
   bool mayDiscard;
   bool writesDepth;
   bool readsFragCoord = true;
+  bool color0Unorm8 = false;  // colour 0 comes in FragmentOutput::color0Unorm8
 };
 
 namespace detail {
@@ -134,11 +142,16 @@ template <class FS> constexpr bool readsFragCoordOf() {
   if constexpr (requires { FS::kReadsFragCoord; }) return FS::kReadsFragCoord;
   return true;
 }
+template <class FS> constexpr bool color0Unorm8Of() {
+  if constexpr (requires { FS::kColor0Unorm8; }) return FS::kColor0Unorm8;
+  return false;
+}
 
 template <class VS, class FS> struct ShaderTableFor {
   static_assert(VS::kVaryingCount >= 0 && VS::kVaryingCount <= kMaxVaryings, "too many varyings");
   static_assert(colorOutputsOf<FS>() >= 0 && colorOutputsOf<FS>() <= kMaxColorTargets,
                 "too many colour outputs");
+  static_assert(!color0Unorm8Of<FS>() || colorOutputsOf<FS>() >= 1, "kColor0Unorm8 without a colour output");
   template <int N>
   static void vertexN(const void* s, const VertexInput<Float<N>>& in, VertexOutput<Float<N>>& out) {
     (*static_cast<const VS*>(s))(in, out);
@@ -147,10 +160,10 @@ template <class VS, class FS> struct ShaderTableFor {
   static void fragment(const void* s, const FragmentInput<Float<N>>& in, FragmentOutput<Float<N>>& out) {
     (*static_cast<const FS*>(s))(in, out);
   }
-  static constexpr ShaderTable kTable{&vertexN<1>,           &vertexN<8>,           &fragment<4>,
-                                      &fragment<8>,          &fragment<16>,         VS::kVaryingCount,
-                                      interpolationOf<VS>(), colorOutputsOf<FS>(),  mayDiscardOf<FS>(),
-                                      writesDepthOf<FS>(),   readsFragCoordOf<FS>()};
+  static constexpr ShaderTable kTable{
+      &vertexN<1>,        &vertexN<8>,         &fragment<4>,           &fragment<8>,
+      &fragment<16>,      VS::kVaryingCount,   interpolationOf<VS>(),  colorOutputsOf<FS>(),
+      mayDiscardOf<FS>(), writesDepthOf<FS>(), readsFragCoordOf<FS>(), color0Unorm8Of<FS>()};
 };
 }  // namespace detail
 

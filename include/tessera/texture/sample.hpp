@@ -80,6 +80,7 @@
 #include <tessera/math/functions.hpp>
 #include <tessera/math/vec.hpp>
 #include <tessera/pipeline/shader.hpp>
+#include <tessera/pipeline/unorm8_color.hpp>
 #include <tessera/simd/lanes.hpp>
 #include <tessera/texture/format.hpp>
 #include <tessera/texture/sampled_texture.hpp>
@@ -211,6 +212,20 @@ template <class F> [[gnu::always_inline]] inline Vec4<F> rgba8Texels(const IntT<
   return {rgba8Channel<F>(words, 0), rgba8Channel<F>(words, 1), rgba8Channel<F>(words, 2),
           rgba8Channel<F>(words, 3)};
 }
+
+// What a lookup returns: the filtered texel as floats (sample and the other float forms), or as the RGBA8
+// word an RGBA8 target stores for those floats (sampleUnorm8). The words of a lookup filtered on words
+// (LookupPlan::rgba8Words) reach the second form unchanged: no conversion either way.
+template <class F> struct FloatResult {
+  using Type = Vec4<F>;
+  [[gnu::always_inline]] static Type fromWords(const IntT<F>& words) { return rgba8Texels<F>(words); }
+  [[gnu::always_inline]] static Type fromFloats(const Vec4<F>& v) { return v; }
+};
+template <class F> struct Unorm8Result {
+  using Type = IntT<F>;
+  [[gnu::always_inline]] static Type fromWords(const IntT<F>& words) { return words; }
+  [[gnu::always_inline]] static Type fromFloats(const Vec4<F>& v) { return packUnorm8(v); }
+};
 
 // The 32-bit words at base + 4 index[i] (AVX2 gathers where the build has them; loads are exact either way).
 template <int N>
@@ -875,22 +890,23 @@ template <class F>
   return true;
 }
 
-template <class F>
-Vec4<F> sampleAtLambda(const Texture& tex, const Sampler& smp, const LookupPlan& plan, int dims,
-                       const Vec3<F>& p, const IntT<F>& layer, const F& lambda, const F* ref,
-                       int levelGuess = -1) {
+template <class F, class R = FloatResult<F>>
+typename R::Type sampleAtLambda(const Texture& tex, const Sampler& smp, const LookupPlan& plan, int dims,
+                                const Vec3<F>& p, const IntT<F>& layer, const F& lambda, const F* ref,
+                                int levelGuess = -1) {
   if (plan.rgba8Words && ref == nullptr) {
     if constexpr (kLanes<F> >= 2) {
       IntT<F> words;
       if (plan.levelPair &&
           filterRgba8WordsInLevelPair(tex, smp, dims, p, layer, lambda, levelGuess, words)) {
-        return rgba8Texels<F>(words);
+        return R::fromWords(words);
       }
     }
-    return rgba8Texels<F>(
+    return R::fromWords(
         selectLevels<Rgba8Words<F>>(tex, smp, lambda, Rgba8WordsAt<F>{tex, smp, dims, p, layer}));
   }
-  return selectLevels<FloatTexels<F>>(tex, smp, lambda, FloatTexelsAt<F>{tex, smp, dims, p, layer, ref});
+  return R::fromFloats(
+      selectLevels<FloatTexels<F>>(tex, smp, lambda, FloatTexelsAt<F>{tex, smp, dims, p, layer, ref}));
 }
 
 template <class F> [[gnu::always_inline]] inline F finalLambda(const Sampler& smp, const F& lambdaBase) {
@@ -911,11 +927,12 @@ inline int guessLevel(const Sampler& smp, float rho2, int dims) {
 }
 
 // Implicit or gradient LOD (section 8.14.1), with EXT_texture_filter_anisotropic's probes.
-template <class F>
-[[gnu::always_inline]] inline Vec4<F> sampleWithGradients(const Texture& tex, const Sampler& smp,
-                                                          const LookupPlan& plan, int dims, const Vec3<F>& p,
-                                                          const IntT<F>& layer, const Vec3<F>& dx,
-                                                          const Vec3<F>& dy, const F* ref) {
+template <class F, class R = FloatResult<F>>
+[[gnu::always_inline]] inline typename R::Type sampleWithGradients(const Texture& tex, const Sampler& smp,
+                                                                   const LookupPlan& plan, int dims,
+                                                                   const Vec3<F>& p, const IntT<F>& layer,
+                                                                   const Vec3<F>& dx, const Vec3<F>& dy,
+                                                                   const F* ref) {
   const TextureLevel& l0 = tex.levelUnchecked(0);
   const F sw(float(l0.width)), sh(float(l0.height)), sd(float(l0.depth));
   const F ux = dx.x * sw, vx = dx.y * sh, wx = dx.z * sd;
@@ -938,8 +955,8 @@ template <class F>
     // log2(sqrt(rho^2)) only in the last bits, by the square root's rounding).
     const F rho2 = simd::max(px2, py2);
     const F lambda = dims == 1 ? log2Float(rho2) : F(0.5f) * log2Float(rho2);
-    return sampleAtLambda(tex, smp, plan, dims, p, layer, finalLambda(smp, lambda), ref,
-                          guessLevel(smp, get(rho2, 0), dims));
+    return sampleAtLambda<F, R>(tex, smp, plan, dims, p, layer, finalLambda(smp, lambda), ref,
+                                guessLevel(smp, get(rho2, 0), dims));
   }
   const F px = simd::sqrt(px2), py = simd::sqrt(py2);
   const F pmax = simd::max(px, py), pmin = simd::min(px, py);
@@ -957,7 +974,7 @@ template <class F>
     const Vec4<F> s = sampleAtLambda(tex, smp, plan, dims, probe, layer, lambda, ref);
     sum = i == 1 ? s : select4<F>(active, sum + s, sum);
   }
-  return {sum.x / n, sum.y / n, sum.z / n, sum.w / n};
+  return R::fromFloats({sum.x / n, sum.y / n, sum.z / n, sum.w / n});
 }
 
 // Cube-map face selection (section 8.13, table 8.19) for direction r.
@@ -1007,10 +1024,10 @@ template <class F> F cubeDerivative(F c, F dc, F absMa, F dAbsMa) {
 // Everything the public functions share: coordinates per texture type, then LOD and filtering, for a
 // valid sampler and the plan of (tex, sampler). Exactly one of (dx, dy) and lod is given; ref only for
 // comparisons.
-template <class F>
-Vec4<F> sampleImpl(const Texture& tex, const Sampler& sampler, const LookupPlan& plan, int coordDims,
-                   const Vec3<F>& c, const Vec3<F>* dx, const Vec3<F>* dy, const F* lod, const F* ref,
-                   const char* function) {
+template <class F, class R = FloatResult<F>>
+typename R::Type sampleImpl(const Texture& tex, const Sampler& sampler, const LookupPlan& plan, int coordDims,
+                            const Vec3<F>& c, const Vec3<F>* dx, const Vec3<F>* dy, const F* lod,
+                            const F* ref, const char* function) {
   if (coordDims != plan.coordDims) throwCoordinates(tex.type(), plan.coordDims, coordDims, function);
   F clampedRef;
   if (ref != nullptr) {
@@ -1058,15 +1075,25 @@ Vec4<F> sampleImpl(const Texture& tex, const Sampler& sampler, const LookupPlan&
     }
   }
   if (lod != nullptr) {
-    return sampleAtLambda(tex, sampler, plan, dims, p, layer, finalLambda(sampler, *lod), ref);
+    return sampleAtLambda<F, R>(tex, sampler, plan, dims, p, layer, finalLambda(sampler, *lod), ref);
   }
-  return sampleWithGradients(tex, sampler, plan, dims, p, layer, gx, gy, ref);
+  return sampleWithGradients<F, R>(tex, sampler, plan, dims, p, layer, gx, gy, ref);
 }
 
 // The plan of a texture and a sampler given separately, after validating the sampler (every lookup).
 inline LookupPlan checkedPlan(const Texture& tex, const Sampler& smp) {
   smp.validate();
   return planLookup(tex, smp);
+}
+
+// Implicit LOD: the coordinates' derivatives from the 2x2 quad (sample, sampleUnorm8).
+template <class R, Coord C>
+typename R::Type sampleImplicit(const Texture& tex, const Sampler& smp, const LookupPlan& plan,
+                                const C& coords, const FragmentInput<LaneOf<C>>& in, const char* function) {
+  using T = CoordTraits<C>;
+  const auto c = T::pad(coords);
+  const auto dx = dFdx3(in, c, T::kDims), dy = dFdy3(in, c, T::kDims);
+  return sampleImpl<LaneOf<C>, R>(tex, smp, plan, T::kDims, c, &dx, &dy, nullptr, nullptr, function);
 }
 
 }  // namespace detail::tex
@@ -1079,20 +1106,32 @@ inline LookupPlan checkedPlan(const Texture& tex, const Sampler& smp) {
 template <detail::tex::Coord C>
 Vec4<detail::tex::LaneOf<C>> sample(const SampledTexture& st, const C& coords,
                                     const FragmentInput<detail::tex::LaneOf<C>>& in) {
-  using T = detail::tex::CoordTraits<C>;
-  const auto c = T::pad(coords);
-  const auto dx = detail::tex::dFdx3(in, c, T::kDims), dy = detail::tex::dFdy3(in, c, T::kDims);
-  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(st.texture(), st.sampler(), st.plan(), T::kDims, c,
-                                                         &dx, &dy, nullptr, nullptr, "sample");
+  using R = detail::tex::FloatResult<detail::tex::LaneOf<C>>;
+  return detail::tex::sampleImplicit<R>(st.texture(), st.sampler(), st.plan(), coords, in, "sample");
 }
 template <detail::tex::Coord C>
 Vec4<detail::tex::LaneOf<C>> sample(const Texture& tex, const Sampler& smp, const C& coords,
                                     const FragmentInput<detail::tex::LaneOf<C>>& in) {
-  using T = detail::tex::CoordTraits<C>;
-  const auto c = T::pad(coords);
-  const auto dx = detail::tex::dFdx3(in, c, T::kDims), dy = detail::tex::dFdy3(in, c, T::kDims);
-  return detail::tex::sampleImpl<detail::tex::LaneOf<C>>(tex, smp, detail::tex::checkedPlan(tex, smp),
-                                                         T::kDims, c, &dx, &dy, nullptr, nullptr, "sample");
+  using R = detail::tex::FloatResult<detail::tex::LaneOf<C>>;
+  return detail::tex::sampleImplicit<R>(tex, smp, detail::tex::checkedPlan(tex, smp), coords, in, "sample");
+}
+
+// sample()'s lookup as RGBA8 words, r in the low byte: the bytes an RGBA8 target stores for sample()'s
+// floats, packUnorm8(sample(...)) bit for bit (pipeline/unorm8_color.hpp). Lookups filtered on texel words
+// (RGBA8 and BC1-BC3 UNorm textures, LookupPlan::rgba8Words) give their words without converting them to
+// float; the others convert sample()'s floats. For shaders that write FragmentOutput::color0Unorm8.
+template <detail::tex::Coord C>
+simd::IntOf<detail::tex::LaneOf<C>> sampleUnorm8(const SampledTexture& st, const C& coords,
+                                                 const FragmentInput<detail::tex::LaneOf<C>>& in) {
+  using R = detail::tex::Unorm8Result<detail::tex::LaneOf<C>>;
+  return detail::tex::sampleImplicit<R>(st.texture(), st.sampler(), st.plan(), coords, in, "sampleUnorm8");
+}
+template <detail::tex::Coord C>
+simd::IntOf<detail::tex::LaneOf<C>> sampleUnorm8(const Texture& tex, const Sampler& smp, const C& coords,
+                                                 const FragmentInput<detail::tex::LaneOf<C>>& in) {
+  using R = detail::tex::Unorm8Result<detail::tex::LaneOf<C>>;
+  return detail::tex::sampleImplicit<R>(tex, smp, detail::tex::checkedPlan(tex, smp), coords, in,
+                                        "sampleUnorm8");
 }
 
 // Explicit gradients of the coordinates along window x and y (GLSL textureGrad).
