@@ -133,6 +133,7 @@ void FragmentBackend::resolveSpanTargets() {
     if (!target || b.writeMask == 0) continue;
     SpanTarget& s = spanTargets_[spanTargetCount_++];
     s.output = t;
+    s.words = color0Unorm8_ && t == 0;
     tileColorSlots_ |= 1u << t;
     s.writeBytes = rgba8::channelBytes(b.writeMask);
     if (!b.enable) continue;

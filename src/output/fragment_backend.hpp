@@ -159,7 +159,8 @@ class alignas(64) FragmentBackend {
     Blend blend = Blend::Off;
     bool overColorByAlpha = false, overAlphaByAlpha = false;  // Over: the source factors
     bool src1 = false, constant = false;                      // General: the factors read them
-    uint32_t writeBytes = 0;                                  // the written channels' bytes
+    bool words = false;       // the output is colour 0 of a shader that writes it as RGBA8 words
+    uint32_t writeBytes = 0;  // the written channels' bytes
   };
   void resolveSpanTargets();
   // Always inlined into shadeSpan, their one caller: called, each would pass

@@ -33,7 +33,8 @@ inline void FragmentBackend::shadeSpanInline(int qx, int qy, uint32_t coverage, 
 
   // The reference path gives the shader a zeroed FragmentOutput; only the
   // colours read below (those of bound targets, and colours[1] for dual-source
-  // blending) and the discard mask matter, so only they are reset.
+  // blending; colour 0 as color0Unorm8 for a shader that declares kColor0Unorm8)
+  // and the discard mask matter, so only they are reset.
   FragmentOutput<F>& out = [this]() -> FragmentOutput<F>& {
     if constexpr (N == 8) {
       return out8_;
@@ -109,21 +110,30 @@ inline void FragmentBackend::writeSpanColors(int qx, int qy, uint32_t live,
     const PixelWindow& pixels = colorWindow_[target.output];
     uint32_t* const row0 = pixels.at(qx, qy);
     uint32_t* const row1 = row0 + pixels.pitch;
+    if (target.words && target.blend == SpanTarget::Blend::Off) {
+      // Colour 0 of a shader that writes it as RGBA8 words: stored as they are (the bytes pack() gives for
+      // their floats).
+      const typename L::Words words = span::asWords<N>(out.color0Unorm8);
+      if (live == kAllLanes && target.writeBytes == ~0u) {
+        L::scatter(row0, row1, words);
+      } else {
+        const typename L::Words write = lanes & target.writeBytes;
+        L::scatter(row0, row1, (words & write) | (L::gather(row0, row1) & ~write));
+      }
+      continue;
+    }
     Vec4<F> color = out.colors[size_t(target.output)];
-    // Colour 0 of a shader that writes it as RGBA8 words: stored as they are (the bytes pack() gives for
-    // their floats), unpacked only to blend.
-    const bool givenWords = color0Unorm8_ && target.output == 0;
     if (target.blend == SpanTarget::Blend::Off && live == kAllLanes && target.writeBytes == ~0u) {
       // Every byte of the span is overwritten: the stored words are not needed.
-      L::scatter(row0, row1, givenWords ? span::asWords<N>(out.color0Unorm8) : span::pack<N>(color));
+      L::scatter(row0, row1, span::pack<N>(color));
       continue;
     }
     const typename L::Words old = L::gather(row0, row1);
     typename L::Words packed;
     if (target.blend == SpanTarget::Blend::Off) {
-      packed = givenWords ? span::asWords<N>(out.color0Unorm8) : span::pack<N>(color);
+      packed = span::pack<N>(color);
     } else {
-      if (givenWords) color = unpackUnorm8(out.color0Unorm8);
+      if (target.words) color = unpackUnorm8(out.color0Unorm8);  // blended as the floats it stands for
       BlendSources<F> s;
       s.src = span::clamp01(color);
       s.dst = {span::channel<N>(old, 0), span::channel<N>(old, 1), span::channel<N>(old, 2),

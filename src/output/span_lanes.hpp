@@ -217,20 +217,27 @@ template <class F> Vec4<F> clamp01(const Vec4<F>& c) {
 // The RGBA8 conversions per lane, for any N (the quad path uses N = 4).
 template <int N> using WordsOf = simd::detail::VectorOf<uint32_t, N>;
 
-// The conversions of pipeline/unorm8_color.hpp on the spans' raw word vectors.
-template <int N> simd::Int<N> asInt(WordsOf<N> w) {
+// The conversions of pipeline/unorm8_color.hpp on the spans' raw word vectors (inlined: a call would
+// pass the colour through memory).
+template <int N> [[gnu::always_inline]] inline simd::Int<N> asInt(WordsOf<N> w) {
   return simd::Int<N>::fromVector(std::bit_cast<typename simd::Int<N>::Vec>(w));
 }
-template <int N> WordsOf<N> asWords(simd::Int<N> w) { return std::bit_cast<WordsOf<N>>(w.v); }
+template <int N> [[gnu::always_inline]] inline WordsOf<N> asWords(simd::Int<N> w) {
+  return std::bit_cast<WordsOf<N>>(w.v);
+}
 
 // Channel c of RGBA8 pixels as floats: byte / 255.0f (ColorTarget::read), the same bits without the
 // division.
-template <int N> Float<N> channel(WordsOf<N> w, int c) { return unorm8Channel(asInt<N>(w), c); }
+template <int N> [[gnu::always_inline]] inline Float<N> channel(WordsOf<N> w, int c) {
+  return unorm8Channel(asInt<N>(w), c);
+}
 
 // ColorTarget::write's float -> UNorm8 rule per lane (unorm8Byte), four channels to a word.
-template <int N> WordsOf<N> pack(const Vec4<Float<N>>& c) { return asWords<N>(packUnorm8<N>(c)); }
+template <int N> [[gnu::always_inline]] inline WordsOf<N> pack(const Vec4<Float<N>>& c) {
+  return asWords<N>(packUnorm8<N>(c));
+}
 // pack of four channels that each lie in [0, 1 + 2^-22] (unorm8ByteInRange).
-template <int N> WordsOf<N> packInRange(const Vec4<Float<N>>& c) {
+template <int N> [[gnu::always_inline]] inline WordsOf<N> packInRange(const Vec4<Float<N>>& c) {
   return asWords<N>(packUnorm8<N, unorm8ByteInRange<N>>(c));
 }
 

@@ -74,16 +74,16 @@ template <class F> struct FragmentInput {
 
 template <class F> struct FragmentOutput {
   std::array<Vec4<F>, kMaxColorTargets> colors{};
-  // Colour 0 as RGBA8 words (r in the low byte; pipeline/unorm8_color.hpp), read instead of colors[0]
-  // when the shader declares kColor0Unorm8: the pipeline takes it as the colour unpackUnorm8(color0Unorm8).
-  // An RGBA8 target without blending stores the words as they are, so a texel from sampleUnorm8 reaches
-  // it without a conversion to float and back; blending and other formats see the unpacked floats.
-  simd::IntOf<F> color0Unorm8{};
   // On entry the fragment's window depth where the draw reads depth (a depth or stencil test,
   // kWritesDepth, kReadsFragCoord), else NaN; read back when the shader declares kWritesDepth.
   F depth;
   simd::MaskOf<F> discarded{};  // lanes the shader killed
   void discard(simd::MaskOf<F> where) { discarded = discarded | where; }
+  // Colour 0 as RGBA8 words (r in the low byte; pipeline/unorm8_color.hpp), read instead of colors[0]
+  // when the shader declares kColor0Unorm8: the pipeline takes it as the colour unpackUnorm8(color0Unorm8).
+  // An RGBA8 target without blending stores the words as they are, so a texel from sampleUnorm8 reaches
+  // it without a conversion to float and back; blending and other formats see the unpacked floats.
+  simd::IntOf<F> color0Unorm8{};
 };
 
 // ---- type-erased shader pairs ------------------------------------------------

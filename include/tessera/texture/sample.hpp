@@ -292,15 +292,15 @@ template <class F> struct Rgba8Level {
   int pitch;  // texels per row
   bool repeatPow2;
 
-  // False when the level's texel indices would not fit an int32 (then the caller takes the per-lane path).
-  [[gnu::always_inline]] bool init(const Texture& tex, const Sampler& smp, int levelIndex, int layer) {
+  // A level's texel indices fit an int32: no texture holds more than kMaxTextureBytes, 4 per RGBA8 texel.
+  static_assert(kMaxTextureBytes / 4 < (int64_t(1) << 31));
+  [[gnu::always_inline]] void init(const Texture& tex, const Sampler& smp, int levelIndex, int layer) {
     const TextureLevel& l = tex.levelUnchecked(levelIndex);
     level = &l;
     base = tex.data() + l.offset + l.layerBytes * size_t(layer);
     pitch = int(l.rowBytes / 4);
     repeatPow2 = smp.addressU == AddressMode::Repeat && smp.addressV == AddressMode::Repeat &&
                  (l.width & (l.width - 1)) == 0 && (l.height & (l.height - 1)) == 0;
-    return l.rowBytes / 4 * size_t(l.height) < (size_t(1) << 31);
   }
   [[gnu::always_inline]] IntT<F> wrapAxis(const IntT<F>& c, int size, AddressMode mode) const {
     if (repeatPow2) return c & IntT<F>(size - 1);
@@ -750,7 +750,8 @@ template <class F>
     const int level0 = get(level, 0), layer0 = get(layer, 0);
     Rgba8Level<F> lv;
     if (tex.format() == TextureFormat::RGBA8_UNorm && simd::all(level == IntT<F>(level0)) &&
-        simd::all(layer == IntT<F>(layer0)) && lv.init(tex, smp, level0, layer0)) {
+        simd::all(layer == IntT<F>(layer0))) {
+      lv.init(tex, smp, level0, layer0);
       return filterRgba8WordsIn(tex, smp, dims, filter, p, layer, level, F(float(lv.level->width)),
                                 F(float(lv.level->height)), &lv);
     }
@@ -881,7 +882,8 @@ template <class F>
   // lane 0's floor, converted only once the checks have put it in [0, q).
   const int d1 = levelGuess >= 0 ? levelGuess : int(first);
   Rgba8Level<F> lv1, lv2;
-  if (!lv1.init(tex, smp, d1, layer0) || !lv2.init(tex, smp, d1 + 1, layer0)) return false;
+  lv1.init(tex, smp, d1, layer0);
+  lv2.init(tex, smp, d1 + 1, layer0);
   const IntT<F> a = filterRgba8WordsIn(tex, smp, dims, smp.minFilter, p, layer, IntT<F>(d1),
                                        F(float(lv1.level->width)), F(float(lv1.level->height)), &lv1);
   const IntT<F> b = filterRgba8WordsIn(tex, smp, dims, smp.minFilter, p, layer, IntT<F>(d1 + 1),
