@@ -6,7 +6,7 @@
 // The two conversions are the pipeline's: a channel byte b reads as b / 255 (unorm8ToFloat, the float
 // nearest it), and a colour target stores the value c as ColorTarget::write does: 0 for NaN and c <= 0,
 // 255 from 1 up, else floor(255 c + 0.5). Storing a read byte gives it back (checked for all 256 by
-// output/span_lanes_test.cpp), so packUnorm8(unpackUnorm8(w)) == w.
+// src/output/span_lanes_test.cpp), so packUnorm8(unpackUnorm8(w)) == w.
 #pragma once
 
 #include <bit>
