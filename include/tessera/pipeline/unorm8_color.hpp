@@ -46,9 +46,17 @@ template <int N>
   return unorm8ToFloat(simd::toFloat((words >> (8 * k)) & simd::Int<N>(0xff)));
 }
 
+// The same for one plain word (the samplers' scalar lane type).
+[[gnu::always_inline]] inline float unorm8Channel(int32_t word, int k) {
+  return unorm8ToFloat(float((word >> (8 * k)) & 0xff));
+}
+
 // The four channels of RGBA8 words as floats.
 template <int N> [[gnu::always_inline]] inline Vec4<simd::Float<N>> unpackUnorm8(const simd::Int<N>& words) {
   return {unorm8Channel(words, 0), unorm8Channel(words, 1), unorm8Channel(words, 2), unorm8Channel(words, 3)};
+}
+[[gnu::always_inline]] inline Vec4<float> unpackUnorm8(int32_t word) {
+  return {unorm8Channel(word, 0), unorm8Channel(word, 1), unorm8Channel(word, 2), unorm8Channel(word, 3)};
 }
 
 }  // namespace tessera

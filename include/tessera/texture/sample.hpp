@@ -12,6 +12,8 @@
 //
 //   sample(tex, smp, coords, in)             implicit LOD from the fragment quad's derivatives
 //                                            (FragmentInput::dFdx / dFdy, coarse: one LOD per quad)
+//   sampleUnorm8(tex, smp, coords, in)      sample's lookup as RGBA8 words, the bytes an RGBA8 target stores
+//                                            (for FragmentOutput::color0Unorm8; F = Float<N> only)
 //   sample / sampleGrad(tex, smp, coords, dPdx, dPdy)   explicit gradients of the coordinates
 //   sampleLevel(tex, smp, coords, lod)       explicit LOD (the sampler's lodBias is still added)
 //   sampleCompare[Grad|Level](tex, smp, coords, ref, ...)  depth comparison, see below
@@ -204,21 +206,12 @@ template <class F> struct Taps {
 };
 
 // ---- RGBA8 on whole vectors ------------------------------------------------------------------------------
-// The four UNorm8 channels of N RGBA8 texel words (r in the low byte).
-template <class F> [[gnu::always_inline]] inline F rgba8Channel(const IntT<F>& words, int c) {
-  return unorm8ToFloat(detail::tex::toFloat((words >> (8 * c)) & IntT<F>(0xff)));
-}
-template <class F> [[gnu::always_inline]] inline Vec4<F> rgba8Texels(const IntT<F>& words) {
-  return {rgba8Channel<F>(words, 0), rgba8Channel<F>(words, 1), rgba8Channel<F>(words, 2),
-          rgba8Channel<F>(words, 3)};
-}
-
 // What a lookup returns: the filtered texel as floats (sample and the other float forms), or as the RGBA8
 // word an RGBA8 target stores for those floats (sampleUnorm8). The words of a lookup filtered on words
 // (LookupPlan::rgba8Words) reach the second form unchanged: no conversion either way.
 template <class F> struct FloatResult {
   using Type = Vec4<F>;
-  [[gnu::always_inline]] static Type fromWords(const IntT<F>& words) { return rgba8Texels<F>(words); }
+  [[gnu::always_inline]] static Type fromWords(const IntT<F>& words) { return unpackUnorm8(words); }
   [[gnu::always_inline]] static Type fromFloats(const Vec4<F>& v) { return v; }
 };
 template <class F> struct Unorm8Result {
