@@ -95,6 +95,18 @@ struct TwoOutputsFs {
   }
 };
 
+// Writes colour 0 only where the red varying is below 0.5: the other lanes keep the zeros that the reference
+// path's FragmentOutput starts with, which spans must reset for every span.
+struct PartialColorFs {
+  template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
+    const auto written = in.varyings[0] < F(0.5f);
+    const Vec4<F> c(in.varyings[1], in.varyings[0], in.varyings[2], in.varyings[3]);
+    Vec4<F>& o = out.colors[0];
+    o = {simd::select(written, c.x, o.x), simd::select(written, c.y, o.y), simd::select(written, c.z, o.z),
+         simd::select(written, c.w, o.w)};
+  }
+};
+
 struct SceneOptions {
   int width = 203, height = 151;  // odd: quads and spans hang over the right and bottom edges
   ColorFormat colorFormat = ColorFormat::RGBA8_UNorm;
@@ -106,6 +118,7 @@ struct SceneOptions {
   bool aliasedSlots = false;  // the colour target in slots 0 and 1, written by TwoOutputsFs
   bool blend = true;
   bool discard = false;
+  bool partialColor = false;  // PartialColorFs
   uint8_t writeMask = kWriteAll;
   int triangles = 1500;
   // Indexed draws: indices of this type (nothing: not indexed), a base vertex
@@ -218,9 +231,11 @@ Frame renderRandom(const SceneOptions& o, const Config& c) {
   ColorFs fs;
   DiscardDepthFs discardFs;
   TwoOutputsFs twoFs;
-  const ShaderSet shaders = o.aliasedSlots ? bindShaders(vs, twoFs)
-                            : o.discard    ? bindShaders(vs, discardFs)
-                                           : bindShaders(vs, fs);
+  PartialColorFs partialFs;
+  const ShaderSet shaders = o.aliasedSlots   ? bindShaders(vs, twoFs)
+                            : o.discard      ? bindShaders(vs, discardFs)
+                            : o.partialColor ? bindShaders(vs, partialFs)
+                                             : bindShaders(vs, fs);
   const Framebuffer fb = o.aliasedSlots ? Framebuffer{{&color, &color}, &ds} : Framebuffer{{&color}, &ds};
   // Two draws: the second starts from the first's depth (HiZ bounds are per draw).
   args.count = total / 2 / 3 * 3;
@@ -338,6 +353,15 @@ TEST(FastPath, DiscardAndShaderDepthMatch) {
   SceneOptions o;
   o.discard = true;
   expectAllConfigsMatch(o);
+}
+
+TEST(FastPath, ColoursTheShaderLeavesUnwrittenAreZeroAsOnTheReference) {
+  for (const bool blend : {false, true}) {
+    SceneOptions o;
+    o.partialColor = true;
+    o.blend = blend;
+    expectAllConfigsMatch(o);
+  }
 }
 
 TEST(FastPath, ColorWriteMaskAndFloatTargetsMatch) {

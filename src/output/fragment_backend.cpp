@@ -149,6 +149,9 @@ void FragmentBackend::resolveSpanTargets() {
     s.constant = readsFactor(b, isConstantFactor);
     if (s.src1) clearedColors_ = std::max(clearedColors_, 2);
   }
+  clearsColor0_ = clearedColors_ > 0 && !color0Unorm8_;
+  wholeStore_ = spanTargetCount_ == 1 && spanTargets_[0].blend == SpanTarget::Blend::Off &&
+                spanTargets_[0].writeBytes == ~0u;
   if (depthStencilActive_) {
     const DepthFormat f = fb_.depthStencil->format();
     spanDepthFloat_ = f == DepthFormat::D32_Float || f == DepthFormat::D32_Float_S8_UInt;

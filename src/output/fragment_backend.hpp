@@ -182,7 +182,13 @@ class alignas(64) FragmentBackend {
   // it can read (a FragmentOutput is 2 KiB at 16 lanes).
   FragmentOutput<Float<8>> out8_;
   FragmentOutput<Float<16>> out16_;
-  int clearedColors_ = 0;  // the colours a span resets: the bound targets', and [1] if a blend reads it
+  // The colours a span resets, [0, clearedColors_): the bound targets', and [1] if a blend reads it;
+  // colour 0 only where clearsColor0_, not where the shader writes it as words (color0Unorm8), which
+  // replace it.
+  int clearedColors_ = 0;
+  bool clearsColor0_ = false;
+  // One span target, blending off, every channel written: a covered span's store is its words alone.
+  bool wholeStore_ = false;
   SpanTarget spanTargets_[kMaxColorTargets];
   int spanTargetCount_ = 0;
   // The RGBA8 colour targets' and the depth buffer's words: the targets', or

@@ -42,16 +42,19 @@ inline void FragmentBackend::shadeSpanInline(int qx, int qy, uint32_t coverage, 
       return out16_;
     }
   }();
-  for (int t = 0; t < clearedColors_; ++t) out.colors[size_t(t)] = Vec4<F>();
+  if (clearsColor0_) out.colors[0] = Vec4<F>();
+  for (int t = 1; t < clearedColors_; ++t) out.colors[size_t(t)] = Vec4<F>();
   if (color0Unorm8_) out.color0Unorm8 = simd::Int<N>(0);
   out.discarded = simd::MaskOf<F>();
   out.depth = readsDepth_ ? z : F(std::numeric_limits<float>::quiet_NaN());
+  // Counted on either side of the call: two adjacent counters updated together become one vector add,
+  // which takes three times the instructions of two scalar ones.
+  stats_.quadsShaded += uint64_t(span::quadsWithLanes<N>(live));
   if constexpr (N == 8) {
     shaders_.table->fragment8(shaders_.fragmentShader, in, out);
   } else {
     shaders_.table->fragment16(shaders_.fragmentShader, in, out);
   }
-  stats_.quadsShaded += uint64_t(span::quadsWithLanes<N>(live));
   stats_.fragmentsShaded += uint64_t(std::popcount(live));
 
   if (!earlyTests_) {
@@ -104,6 +107,17 @@ inline void FragmentBackend::writeSpanColors(int qx, int qy, uint32_t live,
   using F = Float<N>;
   using L = span::Lanes<N>;
   constexpr uint32_t kAllLanes = (1u << N) - 1u;
+  if (wholeStore_ && live == kAllLanes) {
+    // The common opaque draw: one target, every byte of the span overwritten. Taken before the loop,
+    // which would otherwise set up the blends' operands on every span.
+    const SpanTarget& target = spanTargets_[0];
+    const PixelWindow& pixels = colorWindow_[target.output];
+    uint32_t* const row0 = pixels.at(qx, qy);
+    L::scatter(
+        row0, row0 + pixels.pitch,
+        target.words ? span::asWords<N>(out.color0Unorm8) : span::pack<N>(out.colors[size_t(target.output)]));
+    return;
+  }
   const typename L::Words lanes = L::laneWords(live);
   for (int t = 0; t < spanTargetCount_; ++t) {
     const SpanTarget& target = spanTargets_[t];

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <bit>
 #include <cstring>
 #include <string>
 
@@ -122,6 +123,10 @@ Layout layoutOf(const TextureDesc& desc) {
       level.sliceBytes = level.rowBytes * size_t(level.height);
     }
     level.layerBytes = level.sliceBytes * size_t(level.depth);
+    level.width256 = float(level.width) * 256.0f;
+    level.height256 = float(level.height) * 256.0f;
+    level.powerOfTwo =
+        std::has_single_bit(unsigned(level.width)) && std::has_single_bit(unsigned(level.height));
     // Each factor is <= 2^14 (2^11 in 3D) and layers <= 2^11, so the product fits int64.
     offset += int64_t(level.layerBytes) * layout.layers;
     layout.levels.push_back(level);

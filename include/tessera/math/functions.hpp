@@ -149,18 +149,21 @@ template <class F> F exp2Core(F hi, F lo) {
 // |s| <= 0.1716, so the odd series s (K1 + K3 s^2 + ... + K11 s^10) truncates at 5e-11 relative. The
 // leading term s K1 is carried in double-float (s, K1 and the product each as hi + lo); the rest is a
 // correction below 1% of it, so plain float is enough there.
-// x = 2^e m, m in [sqrt(1/2), sqrt(2)), for finite x > 0 (subnormals included).
-template <class F> [[gnu::always_inline]] inline void log2Reduce(F x, F& e, F& m) {
+// x = 2^e m, m in [sqrt(1/2), sqrt(2)), for normal finite x > 0.
+template <class F> [[gnu::always_inline]] inline void log2ReduceNormal(F x, F& e, F& m) {
   using I = simd::IntOf<F>;
-  const auto sub = x < F(1.17549435e-38f);  // subnormal: scale by 2^23 first (exact)
-  const F xs = sel<F>(sub, x * F(8388608.0f), x);
-  const I bits = asInt(xs);
+  const I bits = asInt(x);
   e = intToFloat((bits >> 23) & I(0xff)) - F(127.0f);
-  e = sel<F>(sub, e - F(23.0f), e);
   m = asFloat((bits & I(0x007fffff)) | I(0x3f800000));  // [1, 2)
   const auto big = m > F(1.4142135381698608f);
   m = sel<F>(big, m * F(0.5f), m);
   e = sel<F>(big, e + F(1.0f), e);
+}
+// The same for finite x > 0, subnormals included (e is an integer: the order of its steps is exact).
+template <class F> [[gnu::always_inline]] inline void log2Reduce(F x, F& e, F& m) {
+  const auto sub = x < F(1.17549435e-38f);  // subnormal: scale by 2^23 first (exact)
+  log2ReduceNormal(sel<F>(sub, x * F(8388608.0f), x), e, m);
+  e = sel<F>(sub, e - F(23.0f), e);
 }
 
 template <class F> [[gnu::always_inline]] inline void log2Core(F x, F& hi, F& lo) {
@@ -286,6 +289,19 @@ template <LaneFloat F> [[gnu::always_inline]] inline F log2(F x) {
   return canonical(r);
 }
 
+namespace detail::fn {
+// log2Float's series at x = 2^e m: e + log2(m).
+template <class F> [[gnu::always_inline]] inline F log2FloatSeries(F e, F m) {
+  const F s = (m - F(1.0f)) / (m + F(1.0f));
+  const F s2 = s * s;
+  F q = F(0.32059890031814575f);  // K9; K_k = 2 log2(e) / k
+  q = q * s2 + F(0.41219857335090637f);
+  q = q * s2 + F(0.5770780444145203f);
+  q = q * s2 + F(0.9617967009544373f);
+  return e + (s * F(2.885390043258667f) + s * s2 * q);
+}
+}  // namespace detail::fn
+
 // log2(x) to float accuracy (within a few ulp of the result), for the texture samplers' level of
 // detail: the reduction of log2Core, then the series in plain float, to s^9 (the rest is below 2e-9),
 // one division and no double-float steps. Exact where log2 is: log2(1) = 0 and log2(2^k) = k, since
@@ -293,14 +309,14 @@ template <LaneFloat F> [[gnu::always_inline]] inline F log2(F x) {
 template <LaneFloat F> [[gnu::always_inline]] inline F log2Float(F x) {
   using namespace detail::fn;
   F e, m;
+  if (simd::all(mAnd(x >= F(std::numeric_limits<float>::min()), x < F(kInf)))) {
+    // Every lane normal, finite and positive (the common case): no subnormal scaling and no special
+    // values, the same bits.
+    log2ReduceNormal(x, e, m);
+    return log2FloatSeries(e, m);
+  }
   log2Reduce(x, e, m);
-  const F s = (m - F(1.0f)) / (m + F(1.0f));
-  const F s2 = s * s;
-  F q = F(0.32059890031814575f);  // K9; K_k = 2 log2(e) / k
-  q = q * s2 + F(0.41219857335090637f);
-  q = q * s2 + F(0.5770780444145203f);
-  q = q * s2 + F(0.9617967009544373f);
-  F r = e + (s * F(2.885390043258667f) + s * s2 * q);
+  F r = log2FloatSeries(e, m);
   r = sel<F>(x == F(kInf), F(kInf), r);
   r = sel<F>(x == F(0.0f), F(-kInf), r);
   r = sel<F>(mOr(x < F(0.0f), simd::isNan(x)), F(kNaN), r);

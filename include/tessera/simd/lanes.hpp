@@ -174,7 +174,10 @@ template <int N> uint32_t bits(Mask<N> m) {
   if constexpr (N == 4) return uint32_t(_mm_movemask_ps(__m128(m.v)));
   if constexpr (N == 8) return uint32_t(_mm256_movemask_ps(__m256(m.v)));
   if constexpr (N == 16) {
-#if defined(__AVX512F__)
+#if defined(__AVX512DQ__)
+    // A mask lane is 0 or -1: its sign bit, moved into a mask register.
+    return uint32_t(_mm512_movepi32_mask(__m512i(m.v)));
+#elif defined(__AVX512F__)
     // A mask lane is 0 or -1: its sign bit, one compare into a mask register.
     return uint32_t(_mm512_cmplt_epi32_mask(__m512i(m.v), _mm512_setzero_si512()));
 #endif

@@ -292,8 +292,7 @@ template <class F> struct Rgba8Level {
     level = &l;
     base = tex.data() + l.offset + l.layerBytes * size_t(layer);
     pitch = int(l.rowBytes / 4);
-    repeatPow2 = smp.addressU == AddressMode::Repeat && smp.addressV == AddressMode::Repeat &&
-                 (l.width & (l.width - 1)) == 0 && (l.height & (l.height - 1)) == 0;
+    repeatPow2 = smp.addressU == AddressMode::Repeat && smp.addressV == AddressMode::Repeat && l.powerOfTwo;
   }
   [[gnu::always_inline]] IntT<F> wrapAxis(const IntT<F>& c, int size, AddressMode mode) const {
     if (repeatPow2) return c & IntT<F>(size - 1);
@@ -689,37 +688,40 @@ Vec4<F> filterLevelTaps(const Texture& tex, const Sampler& smp, int dims, Filter
 // textures, whose texels decode to RGBA8 words, so that they sample exactly as their decompressed RGBA8
 // levels.
 
-// s * size in 8.8 fixed point less half a texel: round(s * (256 size)) - 128, the product clamped to
-// +-2^30 first (+-2^22 texels; NaN -> -2^30), so the texel index is `>> 8` and the weight `& 255`.
-template <class F> [[gnu::always_inline]] inline IntT<F> fixedPointTexel(const F& s, const F& size) {
-  const F scaled = simd::clamp(s * (size * F(256.0f)), F(-1073741824.0f), F(1073741824.0f));
+// s * size in 8.8 fixed point less half a texel: round(s * size256) - 128 with size256 = 256 size, the
+// product clamped to +-2^30 first (+-2^22 texels; NaN -> -2^30), so the texel index is `>> 8` and the
+// weight `& 255`.
+template <class F> [[gnu::always_inline]] inline IntT<F> fixedPointTexel(const F& s, const F& size256) {
+  const F scaled = simd::clamp(s * size256, F(-1073741824.0f), F(1073741824.0f));
   return truncate(simd::roundEven(scaled)) - IntT<F>(128);
 }
 
 // One lookup in mip level `level` (per lane) as packed words: Nearest takes texel floor(u) as
 // filterLevelTaps does; Linear takes i0 = u >> 8 and weight u & 255 per axis (fixedPointTexel), and
 // blends the taps along x, then y (bilerpUnorm8). `lv` is given when every lane is in one level and layer;
-// w and h are the level's size per lane.
+// w256 and h256 are the level's size per lane times 256 (TextureLevel::width256, height256).
 template <class F>
 [[gnu::always_inline]] inline IntT<F> filterRgba8WordsIn(const Texture& tex, const Sampler& smp, int dims,
                                                          Filter filter, const Vec3<F>& p,
                                                          const IntT<F>& layer, const IntT<F>& level,
-                                                         const F& w, const F& h, const Rgba8Level<F>* lv) {
+                                                         const F& w256, const F& h256,
+                                                         const Rgba8Level<F>* lv) {
   if (filter == Filter::Nearest) {
     IntT<F> words[1];
+    const F w = w256 * F(1.0f / 256.0f), h = h256 * F(1.0f / 256.0f);  // exact
     const IntT<F> x = toIntClamped(simd::floor(texelSpace(p.x * w)));
     const IntT<F> y = dims >= 2 ? toIntClamped(simd::floor(texelSpace(p.y * h))) : IntT<F>(0);
     loadRgba8Words(tex, smp, level, layer, x, y, 1, 1, lv, words);
     return words[0];
   }
-  const IntT<F> u = fixedPointTexel(p.x, w);
+  const IntT<F> u = fixedPointTexel(p.x, w256);
   const IntT<F> wx = u & IntT<F>(255);
   if (dims == 1) {
     IntT<F> words[2];
     loadRgba8Words(tex, smp, level, layer, u >> 8, IntT<F>(0), 2, 1, lv, words);
     return lerpUnorm8(words[0], words[1], wx);
   }
-  const IntT<F> v = fixedPointTexel(p.y, h);
+  const IntT<F> v = fixedPointTexel(p.y, h256);
   const IntT<F> wy = v & IntT<F>(255);
 #if defined(__AVX512F__)
   if constexpr (kLanes<F> == 16) {
@@ -745,17 +747,17 @@ template <class F>
     if (tex.format() == TextureFormat::RGBA8_UNorm && simd::all(level == IntT<F>(level0)) &&
         simd::all(layer == IntT<F>(layer0))) {
       lv.init(tex, smp, level0, layer0);
-      return filterRgba8WordsIn(tex, smp, dims, filter, p, layer, level, F(float(lv.level->width)),
-                                F(float(lv.level->height)), &lv);
+      return filterRgba8WordsIn(tex, smp, dims, filter, p, layer, level, F(lv.level->width256),
+                                F(lv.level->height256), &lv);
     }
   }
-  F w, h;
+  F w256, h256;
   for (int i = 0; i < kLanes<F>; ++i) {
     const TextureLevel& l = tex.levelUnchecked(get(level, i));
-    put(w, i, float(l.width));
-    put(h, i, float(l.height));
+    put(w256, i, l.width256);
+    put(h256, i, l.height256);
   }
-  return filterRgba8WordsIn<F>(tex, smp, dims, filter, p, layer, level, w, h, nullptr);
+  return filterRgba8WordsIn<F>(tex, smp, dims, filter, p, layer, level, w256, h256, nullptr);
 }
 
 // ---- mip level selection ----------------------------------------------------------------------------
@@ -878,9 +880,9 @@ template <class F>
   lv1.init(tex, smp, d1, layer0);
   lv2.init(tex, smp, d1 + 1, layer0);
   const IntT<F> a = filterRgba8WordsIn(tex, smp, dims, smp.minFilter, p, layer, IntT<F>(d1),
-                                       F(float(lv1.level->width)), F(float(lv1.level->height)), &lv1);
+                                       F(lv1.level->width256), F(lv1.level->height256), &lv1);
   const IntT<F> b = filterRgba8WordsIn(tex, smp, dims, smp.minFilter, p, layer, IntT<F>(d1 + 1),
-                                       F(float(lv2.level->width)), F(float(lv2.level->height)), &lv2);
+                                       F(lv2.level->width256), F(lv2.level->height256), &lv2);
   words = lerpUnorm8(a, b, Rgba8Words<F>::weight(lambda - fl));
   return true;
 }

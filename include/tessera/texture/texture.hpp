@@ -79,6 +79,10 @@ struct TextureLevel {
   size_t rowBytes = 0;    // width * bytesPerTexel; BC formats: ceil(width / 4) * blockBytes (a block row)
   size_t sliceBytes = 0;  // rowBytes * height; BC formats: rowBytes * ceil(height / 4)
   size_t layerBytes = 0;  // sliceBytes * depth
+  // Derived from the size once, for the samplers' fixed-point addressing (sample.hpp): 256 width and
+  // 256 height as floats (exact), and whether both sides are powers of two.
+  float width256 = 0, height256 = 0;
+  bool powerOfTwo = false;
 };
 
 class Texture {
