@@ -357,13 +357,15 @@ using V = simd::Int<16>::Vec;
   const V qx = quad_window::quadMin(x0.v), qy = quad_window::quadMin(y0.v);
   const V dx = x0.v - qx, dy = y0.v - qy;
   const __m512i two = _mm512_set1_epi32(2);
-  if ((_mm512_cmpgt_epu32_mask(__m512i(dx), two) | _mm512_cmpgt_epu32_mask(__m512i(dy), two)) != 0)
+  // (kortest: one test of both masks, where `(a | b) != 0` moves each to a register first.)
+  if (!_kortestz_mask16_u8(_mm512_cmpgt_epu32_mask(__m512i(dx), two),
+                           _mm512_cmpgt_epu32_mask(__m512i(dy), two)))
     return false;
   const V ox = lv.repeatPow2 ? (qx & (width - 1)) : qx;
   const V oy = lv.repeatPow2 ? (qy & (height - 1)) : qy;
   // 0 <= origin and origin + 3 < size, as unsigned compares.
-  if ((_mm512_cmpge_epu32_mask(__m512i(ox), _mm512_set1_epi32(width - 3)) |
-       _mm512_cmpge_epu32_mask(__m512i(oy), _mm512_set1_epi32(height - 3))) != 0) {
+  if (!_kortestz_mask16_u8(_mm512_cmpge_epu32_mask(__m512i(ox), _mm512_set1_epi32(width - 3)),
+                           _mm512_cmpge_epu32_mask(__m512i(oy), _mm512_set1_epi32(height - 3)))) {
     return false;
   }
   // With repeat on power-of-two sizes the pitch is the width, a power of two: a shift instead of a
@@ -920,7 +922,7 @@ inline int guessLevel(const Sampler& smp, float rho2, int dims) {
   std::memcpy(&bits, &rho2, sizeof bits);
   const float e = float(int((bits >> 23) & 0xffu) - 127);
   const float lambda = finalLambda(smp, dims == 1 ? e : 0.5f * e);
-  return int(std::clamp(std::floor(lambda), -1.0f, 64.0f));
+  return int(simd::clamp(std::floor(lambda), -1.0f, 64.0f));  // minss / maxss: no branches
 }
 
 // Implicit or gradient LOD (section 8.14.1), with EXT_texture_filter_anisotropic's probes.
