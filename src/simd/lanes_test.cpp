@@ -99,6 +99,54 @@ TEST(Lanes, MaskBitsRoundTripAndSelectPicksPerLane) {
   EXPECT_EQ(bits(!m), 0b01001101u);
 }
 
+// Comparisons, selects and mask logic lane by lane against the scalar operators, NaN and zeros included.
+// (Mask<16> lives in an AVX-512 mask register where the build has one: another representation to prove.)
+template <int N> void expectMasksMatchScalar() {
+  for (int s = 0; s < 16; ++s) {
+    const Float<N> a = loadEdge<N>(s), b = loadEdge<N>(s + 3);
+    const Mask<N> masks[] = {a<b, a <= b, a> b, a >= b, a == b, a != b};
+    Int<N> ia, ib;
+    for (int i = 0; i < N; ++i) ia.set(i, (s * 7 + i * 5) % 9 - 4), ib.set(i, (s + i * 3) % 7 - 3);
+    const Mask<N> intMasks[] = {ia<ib, ia> ib, ia == ib};
+    const Mask<N> lt = masks[0], ne = masks[5];
+    const Mask<N> logic[] = {lt & ne, lt | masks[4], lt ^ ne, !lt, select(masks[2], lt, ne)};
+    const Float<N> picked = select(lt, a, b);
+    const Int<N> pickedInt = select(intMasks[0], ia, ib);
+    uint32_t expectedBits = 0;
+    for (int i = 0; i < N; ++i) {
+      const float x = a[i], y = b[i];
+      const bool expected[] = {x<y, x <= y, x> y, x >= y, x == y, x != y};
+      for (int k = 0; k < 6; ++k)
+        EXPECT_EQ(masks[k][i], expected[k]) << "N=" << N << " op " << k << " lane " << i;
+      const bool intExpected[] = {ia[i]<ib[i], ia[i]> ib[i], ia[i] == ib[i]};
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(intMasks[k][i], intExpected[k]) << "N=" << N << " int op " << k;
+      const bool logicExpected[] = {(x < y) && (x != y), (x < y) || (x == y), (x < y) != (x != y), !(x < y),
+                                    x > y ? x < y : x != y};
+      for (int k = 0; k < 5; ++k) EXPECT_EQ(logic[k][i], logicExpected[k]) << "N=" << N << " logic " << k;
+      EXPECT_EQ(std::bit_cast<uint32_t>(picked[i]), std::bit_cast<uint32_t>(x < y ? x : y)) << "N=" << N;
+      EXPECT_EQ(pickedInt[i], ia[i] < ib[i] ? ia[i] : ib[i]) << "N=" << N;
+      expectedBits |= uint32_t(x < y) << i;
+    }
+    EXPECT_EQ(bits(lt), expectedBits) << "N=" << N;
+    EXPECT_EQ(any(lt), expectedBits != 0) << "N=" << N;
+    EXPECT_EQ(all(lt), expectedBits == (1u << N) - 1u) << "N=" << N;
+    EXPECT_EQ(bits(Mask<N>::fromBits(expectedBits)), expectedBits) << "N=" << N;
+    Mask<N> m(false);
+    m.set(N - 1, true);
+    m.set(0, true);
+    m.set(0, false);
+    EXPECT_EQ(bits(m), 1u << (N - 1)) << "N=" << N;
+  }
+}
+
+TEST(Lanes, MasksMatchTheScalarOperatorsAtEveryWidth) {
+  expectMasksMatchScalar<4>();
+  expectMasksMatchScalar<8>();
+  expectMasksMatchScalar<16>();
+  EXPECT_TRUE(all(Mask<16>(true)));
+  EXPECT_FALSE(any(Mask<16>(false)));
+}
+
 TEST(Lanes, ComparisonsProduceMasks) {
   Float<4> a;
   for (int i = 0; i < 4; ++i) a.set(i, float(i));

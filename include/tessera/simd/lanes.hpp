@@ -29,6 +29,15 @@ namespace tessera::simd {
 template <int N> struct Int;
 template <int N> struct Mask;
 
+// Whether Mask<16> lives in an AVX-512 mask register (one bit a lane) rather than in a vector of lanes.
+// GCC does not keep a compare's result in a mask register on its own: a vector mask costs a conversion
+// to a vector and back before every any() or all(), and a blend instead of a masked move.
+#if defined(__AVX512F__)
+inline constexpr bool kMaskRegisters16 = true;
+#else
+inline constexpr bool kMaskRegisters16 = false;
+#endif
+
 namespace detail {
 // Vector-extension types need a concrete size, so each width is spelled out.
 template <class T, int N> struct VectorType;
@@ -60,6 +69,22 @@ TESSERA_VECTOR_TYPE(double, 16)
 #undef TESSERA_VECTOR_TYPE
 template <class T, int N> using VectorOf = typename VectorType<T, N>::type;
 }  // namespace detail
+
+// Comparison `op` of two Lanes (Float or Int): under AVX-512, 16 lanes compare straight into a mask register
+// (`compare16` with `predicate`, the C operator's: ordered, but unordered for !=, so the lanes come out
+// the same); other widths compare vectors.
+#if defined(__AVX512F__)
+#define TESSERA_LANE_COMPARE(Lanes, op, compare16, Register, predicate)             \
+  friend Mask<N> operator op(Lanes a, Lanes b) {                                    \
+    if constexpr (N == 16)                                                          \
+      return Mask<N>::fromBits(compare16(Register(a.v), Register(b.v), predicate)); \
+    else                                                                            \
+      return Mask<N>::fromVector(a.v op b.v);                                       \
+  }
+#else
+#define TESSERA_LANE_COMPARE(Lanes, op, compare16, Register, predicate) \
+  friend Mask<N> operator op(Lanes a, Lanes b) { return Mask<N>::fromVector(a.v op b.v); }
+#endif
 
 // N lanes of float.
 template <int N> struct Float {
@@ -101,12 +126,12 @@ template <int N> struct Float {
   Float& operator*=(Float b) { return *this = *this * b; }
   Float& operator/=(Float b) { return *this = *this / b; }
 
-  friend Mask<N> operator<(Float a, Float b) { return Mask<N>::fromVector(a.v < b.v); }
-  friend Mask<N> operator<=(Float a, Float b) { return Mask<N>::fromVector(a.v <= b.v); }
-  friend Mask<N> operator>(Float a, Float b) { return Mask<N>::fromVector(a.v > b.v); }
-  friend Mask<N> operator>=(Float a, Float b) { return Mask<N>::fromVector(a.v >= b.v); }
-  friend Mask<N> operator==(Float a, Float b) { return Mask<N>::fromVector(a.v == b.v); }
-  friend Mask<N> operator!=(Float a, Float b) { return Mask<N>::fromVector(a.v != b.v); }
+  TESSERA_LANE_COMPARE(Float, <, _mm512_cmp_ps_mask, __m512, _CMP_LT_OS)
+  TESSERA_LANE_COMPARE(Float, <=, _mm512_cmp_ps_mask, __m512, _CMP_LE_OS)
+  TESSERA_LANE_COMPARE(Float, >, _mm512_cmp_ps_mask, __m512, _CMP_GT_OS)
+  TESSERA_LANE_COMPARE(Float, >=, _mm512_cmp_ps_mask, __m512, _CMP_GE_OS)
+  TESSERA_LANE_COMPARE(Float, ==, _mm512_cmp_ps_mask, __m512, _CMP_EQ_OQ)
+  TESSERA_LANE_COMPARE(Float, !=, _mm512_cmp_ps_mask, __m512, _CMP_NEQ_UQ)
 };
 
 // N lanes of int32 (two's complement, wrapping arithmetic is not relied on).
@@ -133,10 +158,11 @@ template <int N> struct Int {
   friend Int operator^(Int a, Int b) { return fromVector(a.v ^ b.v); }
   friend Int operator<<(Int a, int s) { return fromVector(a.v << s); }
   friend Int operator>>(Int a, int s) { return fromVector(a.v >> s); }
-  friend Mask<N> operator<(Int a, Int b) { return Mask<N>::fromVector(a.v < b.v); }
-  friend Mask<N> operator>(Int a, Int b) { return Mask<N>::fromVector(a.v > b.v); }
-  friend Mask<N> operator==(Int a, Int b) { return Mask<N>::fromVector(a.v == b.v); }
+  TESSERA_LANE_COMPARE(Int, <, _mm512_cmp_epi32_mask, __m512i, _MM_CMPINT_LT)
+  TESSERA_LANE_COMPARE(Int, >, _mm512_cmp_epi32_mask, __m512i, _MM_CMPINT_NLE)
+  TESSERA_LANE_COMPARE(Int, ==, _mm512_cmp_epi32_mask, __m512i, _MM_CMPINT_EQ)
 };
+#undef TESSERA_LANE_COMPARE
 
 // N lanes of boolean, each lane all ones (true) or all zeros (false).
 template <int N> struct Mask {
@@ -168,30 +194,72 @@ template <int N> struct Mask {
   Mask& operator|=(Mask b) { return *this = *this | b; }
 };
 
+#if defined(__AVX512F__)
+// 16 lanes of boolean as the bits of an AVX-512 mask register: the same interface as the vector form.
+template <> struct Mask<16> {
+  using Vec = detail::VectorOf<int32_t, 16>;
+  static constexpr int kLanes = 16;
+  __mmask16 k;
+
+  Mask() : k(0) {}
+  Mask(bool b) : k(b ? 0xFFFF : 0) {}  // NOLINT
+  // From a vector whose lanes are each 0 or -1.
+  static Mask fromVector(Vec x) {
+#if defined(__AVX512DQ__)
+    return fromBits(_mm512_movepi32_mask(__m512i(x)));
+#else
+    return fromBits(_mm512_cmplt_epi32_mask(__m512i(x), _mm512_setzero_si512()));
+#endif
+  }
+  static Mask fromBits(uint32_t bits) {
+    Mask m;
+    m.k = __mmask16(bits);
+    return m;
+  }
+  bool operator[](int i) const { return ((k >> i) & 1u) != 0; }
+  void set(int i, bool b) { k = __mmask16(b ? (k | (1u << i)) : (k & ~(1u << i))); }
+
+  friend Mask operator&(Mask a, Mask b) { return fromBits(_kand_mask16(a.k, b.k)); }
+  friend Mask operator|(Mask a, Mask b) { return fromBits(_kor_mask16(a.k, b.k)); }
+  friend Mask operator^(Mask a, Mask b) { return fromBits(_kxor_mask16(a.k, b.k)); }
+  friend Mask operator!(Mask a) { return fromBits(_knot_mask16(a.k)); }
+  Mask& operator&=(Mask b) { return *this = *this & b; }
+  Mask& operator|=(Mask b) { return *this = *this | b; }
+};
+#endif
+
 // ---- masks -----------------------------------------------------------------
 template <int N> uint32_t bits(Mask<N> m) {
+  if constexpr (N == 16 && kMaskRegisters16) {
+    return m.k;
+  } else {
 #if defined(__AVX__)
-  if constexpr (N == 4) return uint32_t(_mm_movemask_ps(__m128(m.v)));
-  if constexpr (N == 8) return uint32_t(_mm256_movemask_ps(__m256(m.v)));
-  if constexpr (N == 16) {
-#if defined(__AVX512DQ__)
-    // A mask lane is 0 or -1: its sign bit, moved into a mask register.
-    return uint32_t(_mm512_movepi32_mask(__m512i(m.v)));
-#elif defined(__AVX512F__)
-    // A mask lane is 0 or -1: its sign bit, one compare into a mask register.
-    return uint32_t(_mm512_cmplt_epi32_mask(__m512i(m.v), _mm512_setzero_si512()));
+    if constexpr (N == 4) return uint32_t(_mm_movemask_ps(__m128(m.v)));
+    if constexpr (N == 8) return uint32_t(_mm256_movemask_ps(__m256(m.v)));
+    if constexpr (N == 16) {
+      const __m256 lo = __m256(__builtin_shufflevector(m.v, m.v, 0, 1, 2, 3, 4, 5, 6, 7));
+      const __m256 hi = __m256(__builtin_shufflevector(m.v, m.v, 8, 9, 10, 11, 12, 13, 14, 15));
+      return uint32_t(_mm256_movemask_ps(lo)) | (uint32_t(_mm256_movemask_ps(hi)) << 8);
+    }
 #endif
-    const __m256 lo = __m256(__builtin_shufflevector(m.v, m.v, 0, 1, 2, 3, 4, 5, 6, 7));
-    const __m256 hi = __m256(__builtin_shufflevector(m.v, m.v, 8, 9, 10, 11, 12, 13, 14, 15));
-    return uint32_t(_mm256_movemask_ps(lo)) | (uint32_t(_mm256_movemask_ps(hi)) << 8);
+    uint32_t r = 0;
+    for (int i = 0; i < N; ++i) r |= (m.v[i] != 0 ? 1u : 0u) << i;
+    return r;
   }
-#endif
-  uint32_t r = 0;
-  for (int i = 0; i < N; ++i) r |= (m.v[i] != 0 ? 1u : 0u) << i;
-  return r;
 }
-template <int N> bool any(Mask<N> m) { return bits(m) != 0; }
-template <int N> bool all(Mask<N> m) { return bits(m) == (N == 32 ? ~0u : ((1u << N) - 1u)); }
+// In a mask register, any() and all() are one kortest.
+template <int N> bool any(Mask<N> m) {
+#if defined(__AVX512F__)
+  if constexpr (N == 16) return !_kortestz_mask16_u8(m.k, m.k);
+#endif
+  return bits(m) != 0;
+}
+template <int N> bool all(Mask<N> m) {
+#if defined(__AVX512F__)
+  if constexpr (N == 16) return _kortestc_mask16_u8(m.k, m.k);
+#endif
+  return bits(m) == (N == 32 ? ~0u : ((1u << N) - 1u));
+}
 template <int N> bool none(Mask<N> m) { return !any(m); }
 inline bool any(bool b) { return b; }
 inline bool all(bool b) { return b; }
@@ -199,12 +267,22 @@ inline bool none(bool b) { return !b; }
 
 // ---- select and element-wise functions -------------------------------------
 // select(m, a, b): a where m is set, b elsewhere.
-template <int N> Float<N> select(Mask<N> m, Float<N> a, Float<N> b) {
-  return Float<N>::fromVector(m.v ? a.v : b.v);
+namespace detail {
+// For Lanes = Float<N> or Int<N>: in a mask register, one blend of the lanes' bits (it takes its second
+// operand where the mask is set).
+template <int N, class Lanes> Lanes selectLanes(Mask<N> m, Lanes a, Lanes b) {
+#if defined(__AVX512F__)
+  if constexpr (N == 16)
+    return Lanes::fromVector(typename Lanes::Vec(_mm512_mask_blend_epi32(m.k, __m512i(b.v), __m512i(a.v))));
+#endif
+  if constexpr (N != 16 || !kMaskRegisters16) return Lanes::fromVector(m.v ? a.v : b.v);
 }
-template <int N> Int<N> select(Mask<N> m, Int<N> a, Int<N> b) { return Int<N>::fromVector(m.v ? a.v : b.v); }
+}  // namespace detail
+template <int N> Float<N> select(Mask<N> m, Float<N> a, Float<N> b) { return detail::selectLanes(m, a, b); }
+template <int N> Int<N> select(Mask<N> m, Int<N> a, Int<N> b) { return detail::selectLanes(m, a, b); }
 template <int N> Mask<N> select(Mask<N> m, Mask<N> a, Mask<N> b) {
-  return Mask<N>::fromVector(m.v ? a.v : b.v);
+  const Mask<N> elsewhere = !m;
+  return (m & a) | (elsewhere & b);
 }
 inline float select(bool m, float a, float b) { return m ? a : b; }
 inline int32_t select(bool m, int32_t a, int32_t b) { return m ? a : b; }
