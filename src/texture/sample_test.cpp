@@ -826,10 +826,12 @@ TEST(SamplerDeterminism, UNorm8WithoutDivisionIsExact) {
 // texels apart at level 0, so the quads' footprints are coherent (the 16-lane RGBA8 path reads them as
 // one texel window per quad instead of gathering). Every lane must give the bits of the one-lane lookup,
 // at every scale (magnified to the last levels), origin (across the texture's edges, where windows would
-// wrap) and address mode, on power-of-two and other sizes.
+// wrap) and address mode, on power-of-two and other sizes. The last levels (at most 64 texels: 8x8, 16x2,
+// 12x5, 8x4 and less) are read whole into registers at 16 lanes.
 TEST(SamplerDeterminism, CoherentQuadsGiveTheOneLaneBits) {
   std::vector<Texture> textures;
-  for (const auto& [w, h] : {std::pair{64, 32}, std::pair{24, 10}, std::pair{4, 4}}) {
+  for (const auto& [w, h] :
+       {std::pair{64, 32}, std::pair{24, 10}, std::pair{4, 4}, std::pair{8, 8}, std::pair{16, 2}}) {
     Texture t = noiseTexture({TextureType::Tex2D, TextureFormat::RGBA8_UNorm, w, h, 1, 1, 0});
     t.generateMipmaps();
     textures.push_back(std::move(t));
@@ -867,7 +869,7 @@ TEST(SamplerDeterminism, CoherentQuadsGiveTheOneLaneBits) {
       }
     }
   }
-  EXPECT_EQ(lookups, 3 * 4 * 7 * 64);
+  EXPECT_EQ(lookups, 5 * 4 * 7 * 64);
 }
 
 // The 16-lane RGBA8 path guesses the level from the exponent of rho^2 before the level of detail is

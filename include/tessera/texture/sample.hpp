@@ -386,6 +386,60 @@ using V = simd::Int<16>::Vec;
   words.t11 = quad_window::pick(index + 5, w0, w1, w2, w3);
   return true;
 }
+
+namespace small_level {
+using I = simd::Int<16>;
+// Texels 16 j .. 16 j + 15 of the `texels` from `first` (none read beyond them: masked-off lanes are not
+// accessed, whatever their address).
+[[gnu::always_inline]] inline __m512i load(const uint8_t* first, int texels, int j) {
+  const uint64_t valid = texels >= 64 ? ~uint64_t(0) : (uint64_t(1) << texels) - 1u;
+  const auto address = reinterpret_cast<const void*>(reinterpret_cast<uintptr_t>(first) + 64u * unsigned(j));
+  return _mm512_maskz_loadu_epi32(__mmask16(valid >> (16 * j)), address);
+}
+// Texel index[i] of a table of up to 32 (t0, t1) or 64 (t0 .. t3) texels.
+[[gnu::always_inline]] inline I pick32(const I& index, __m512i t0, __m512i t1) {
+  return I::fromVector(I::Vec(_mm512_permutex2var_epi32(t0, __m512i(index.v), t1)));
+}
+[[gnu::always_inline]] inline I pick64(const I& index, __m512i t0, __m512i t1, __m512i t2, __m512i t3) {
+  const __m512i i = __m512i(index.v);
+  const __mmask16 upper = _mm512_test_epi32_mask(i, _mm512_set1_epi32(32));
+  return I::fromVector(I::Vec(_mm512_mask_blend_epi32(upper, _mm512_permutex2var_epi32(t0, i, t1),
+                                                      _mm512_permutex2var_epi32(t2, i, t3))));
+}
+}  // namespace small_level
+
+// The four taps of a bilinear RGBA8 lookup for 16 lanes in a level of at most 64 texels (the last levels
+// of a mip chain, where a quad's 4x4 window crosses the level's edge more often than not): the whole
+// level is loaded into two or four registers and each tap picked out by a permute on its texel index,
+// the index the gathers use (wrapped x plus wrapped y times the pitch). For repeat on power-of-two sizes
+// and clamp-to-edge, whose wraps take whole vectors; false, having loaded nothing, otherwise.
+[[gnu::always_inline]] inline bool loadFromSmallLevel(const Rgba8Level<simd::Float<16>>& lv,
+                                                      const Sampler& smp, const simd::Int<16>& x0,
+                                                      const simd::Int<16>& y0,
+                                                      BilinearWords<simd::Float<16>>& words) {
+  using small_level::I;
+  const int texels = lv.pitch * lv.level->height;
+  if (texels > 64) return false;
+  if (!lv.repeatPow2 &&
+      (smp.addressU != AddressMode::ClampToEdge || smp.addressV != AddressMode::ClampToEdge))
+    return false;
+  const I xa = lv.wrapX(x0, smp), xb = lv.wrapX(x0 + I(1), smp);
+  const I rowA = lv.wrapY(y0, smp) * I(lv.pitch), rowB = lv.wrapY(y0 + I(1), smp) * I(lv.pitch);
+  const __m512i t0 = small_level::load(lv.base, texels, 0), t1 = small_level::load(lv.base, texels, 1);
+  if (texels <= 32) {
+    words.t00 = small_level::pick32(rowA + xa, t0, t1);
+    words.t10 = small_level::pick32(rowA + xb, t0, t1);
+    words.t01 = small_level::pick32(rowB + xa, t0, t1);
+    words.t11 = small_level::pick32(rowB + xb, t0, t1);
+    return true;
+  }
+  const __m512i t2 = small_level::load(lv.base, texels, 2), t3 = small_level::load(lv.base, texels, 3);
+  words.t00 = small_level::pick64(rowA + xa, t0, t1, t2, t3);
+  words.t10 = small_level::pick64(rowA + xb, t0, t1, t2, t3);
+  words.t01 = small_level::pick64(rowB + xa, t0, t1, t2, t3);
+  words.t11 = small_level::pick64(rowB + xb, t0, t1, t2, t3);
+  return true;
+}
 #endif
 
 // The texel words of the taps of an RGBA8 lookup without a border (tap k = ky * nx + kx), wrapped by the
@@ -728,7 +782,8 @@ template <class F>
 #if defined(__AVX512F__)
   if constexpr (kLanes<F> == 16) {
     BilinearWords<F> taps;
-    if (lv != nullptr && loadQuadWindows(*lv, smp, u >> 8, v >> 8, taps)) {
+    if (lv != nullptr && (loadQuadWindows(*lv, smp, u >> 8, v >> 8, taps) ||
+                          loadFromSmallLevel(*lv, smp, u >> 8, v >> 8, taps))) {
       return bilerpUnorm8(taps.t00, taps.t10, taps.t01, taps.t11, wx, wy);
     }
   }
