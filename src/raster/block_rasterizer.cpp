@@ -278,8 +278,15 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
   // Covered: E_i >= minInside[i], that is E_i > minInside[i] - 1 (AVX2 has no int64 >=).
   int64_t coverBound[3];
   for (int i = 0; i < 3; ++i) coverBound[i] = minInside[i] - 1;
+  // E_i at pixel centre (px, py) from its value at r's first pixel: E_i is linear, so these are
+  // TriangleSetup::edge's exact values, a multiply per axis where edge() reloads and subtracts the vertices
+  // for every block.
+  int64_t edgeAtOrigin[3];
+  for (int i = 0; i < 3; ++i) {
+    edgeAtOrigin[i] = t.edge(i, int64_t(r.x0) * kSubpixelOne + kHalf, int64_t(r.y0) * kSubpixelOne + kHalf);
+  }
   auto edgeAt = [&](int i, int px, int py) {
-    return t.edge(i, int64_t(px) * kSubpixelOne + kHalf, int64_t(py) * kSubpixelOne + kHalf);
+    return edgeAtOrigin[i] + int64_t(px - r.x0) * stepX[i] + int64_t(py - r.y0) * stepY[i];
   };
 
   // The level above the blocks: r lies outside an edge (nothing to do), or
