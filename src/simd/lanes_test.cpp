@@ -104,10 +104,10 @@ TEST(Lanes, MaskBitsRoundTripAndSelectPicksPerLane) {
 template <int N> void expectMasksMatchScalar() {
   for (int s = 0; s < 16; ++s) {
     const Float<N> a = loadEdge<N>(s), b = loadEdge<N>(s + 3);
-    const Mask<N> masks[] = {a<b, a <= b, a> b, a >= b, a == b, a != b};
+    const Mask<N> masks[] = {(a < b), (a <= b), (a > b), (a >= b), (a == b), (a != b)};
     Int<N> ia, ib;
     for (int i = 0; i < N; ++i) ia.set(i, (s * 7 + i * 5) % 9 - 4), ib.set(i, (s + i * 3) % 7 - 3);
-    const Mask<N> intMasks[] = {ia<ib, ia> ib, ia == ib};
+    const Mask<N> intMasks[] = {(ia < ib), (ia > ib), (ia == ib)};
     const Mask<N> lt = masks[0], ne = masks[5];
     const Mask<N> logic[] = {lt & ne, lt | masks[4], lt ^ ne, !lt, select(masks[2], lt, ne)};
     const Float<N> picked = select(lt, a, b);
@@ -115,10 +115,10 @@ template <int N> void expectMasksMatchScalar() {
     uint32_t expectedBits = 0;
     for (int i = 0; i < N; ++i) {
       const float x = a[i], y = b[i];
-      const bool expected[] = {x<y, x <= y, x> y, x >= y, x == y, x != y};
+      const bool expected[] = {(x < y), (x <= y), (x > y), (x >= y), (x == y), (x != y)};
       for (int k = 0; k < 6; ++k)
         EXPECT_EQ(masks[k][i], expected[k]) << "N=" << N << " op " << k << " lane " << i;
-      const bool intExpected[] = {ia[i]<ib[i], ia[i]> ib[i], ia[i] == ib[i]};
+      const bool intExpected[] = {(ia[i] < ib[i]), (ia[i] > ib[i]), (ia[i] == ib[i])};
       for (int k = 0; k < 3; ++k) EXPECT_EQ(intMasks[k][i], intExpected[k]) << "N=" << N << " int op " << k;
       const bool logicExpected[] = {(x < y) && (x != y), (x < y) || (x == y), (x < y) != (x != y), !(x < y),
                                     x > y ? x < y : x != y};
