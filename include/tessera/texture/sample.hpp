@@ -294,6 +294,11 @@ template <class F> struct Rgba8Level {
     pitch = int(l.rowBytes / 4);
     repeatPow2 = smp.addressU == AddressMode::Repeat && smp.addressV == AddressMode::Repeat && l.powerOfTwo;
   }
+  // Whether wrapAxis takes whole vectors on both axes: repeat on power-of-two sizes, or clamp-to-edge.
+  [[gnu::always_inline]] bool wrapsWholeVectors(const Sampler& smp) const {
+    return repeatPow2 ||
+           (smp.addressU == AddressMode::ClampToEdge && smp.addressV == AddressMode::ClampToEdge);
+  }
   [[gnu::always_inline]] IntT<F> wrapAxis(const IntT<F>& c, int size, AddressMode mode) const {
     if (repeatPow2) return c & IntT<F>(size - 1);
     if (mode == AddressMode::ClampToEdge) return simd::min(simd::max(c, IntT<F>(0)), IntT<F>(size - 1));
@@ -349,9 +354,7 @@ using V = simd::Int<16>::Vec;
                                                    const simd::Int<16>& x0, const simd::Int<16>& y0,
                                                    BilinearWords<simd::Float<16>>& words) {
   using quad_window::V;
-  const bool clampToEdge =
-      smp.addressU == AddressMode::ClampToEdge && smp.addressV == AddressMode::ClampToEdge;
-  if (!lv.repeatPow2 && !clampToEdge) return false;
+  if (!lv.wrapsWholeVectors(smp)) return false;
   const int width = lv.level->width, height = lv.level->height;
   if (width < 4 || height < 4) return false;
   const V qx = quad_window::quadMin(x0.v), qy = quad_window::quadMin(y0.v);
@@ -420,9 +423,7 @@ using I = simd::Int<16>;
   using small_level::I;
   const int texels = lv.pitch * lv.level->height;
   if (texels > 64) return false;
-  if (!lv.repeatPow2 &&
-      (smp.addressU != AddressMode::ClampToEdge || smp.addressV != AddressMode::ClampToEdge))
-    return false;
+  if (!lv.wrapsWholeVectors(smp)) return false;
   const I xa = lv.wrapX(x0, smp), xb = lv.wrapX(x0 + I(1), smp);
   const I rowA = lv.wrapY(y0, smp) * I(lv.pitch), rowB = lv.wrapY(y0 + I(1), smp) * I(lv.pitch);
   const __m512i t0 = small_level::load(lv.base, texels, 0), t1 = small_level::load(lv.base, texels, 1);
