@@ -85,6 +85,16 @@ struct DiscardDepthFs {
   }
 };
 
+// Discards as DiscardDepthFs but keeps the rasterizer's depth: the late test of each span with its own
+// interpolated depths.
+struct DiscardFs {
+  static constexpr bool kMayDiscard = true;
+  template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
+    out.colors[0] = Vec4<F>(in.varyings[1], in.varyings[0], in.varyings[2], in.varyings[3]);
+    out.discard(in.varyings[0] > F(0.7f));
+  }
+};
+
 // Two outputs, for one target bound to two colour slots: the second slot's
 // writes land on (and blend with) the first's.
 struct TwoOutputsFs {
@@ -117,7 +127,8 @@ struct SceneOptions {
   bool depthWrite = true;
   bool aliasedSlots = false;  // the colour target in slots 0 and 1, written by TwoOutputsFs
   bool blend = true;
-  bool discard = false;
+  bool discard = false;       // DiscardDepthFs
+  bool discardOnly = false;   // DiscardFs
   bool partialColor = false;  // PartialColorFs
   uint8_t writeMask = kWriteAll;
   int triangles = 1500;
@@ -229,11 +240,13 @@ Frame renderRandom(const SceneOptions& o, const Config& c) {
   const uint32_t total = uint32_t(o.indexType ? indices.size() : vertices.size());
   ColorVs vs;
   ColorFs fs;
-  DiscardDepthFs discardFs;
+  DiscardDepthFs discardDepthFs;
+  DiscardFs discardFs;
   TwoOutputsFs twoFs;
   PartialColorFs partialFs;
   const ShaderSet shaders = o.aliasedSlots   ? bindShaders(vs, twoFs)
-                            : o.discard      ? bindShaders(vs, discardFs)
+                            : o.discard      ? bindShaders(vs, discardDepthFs)
+                            : o.discardOnly  ? bindShaders(vs, discardFs)
                             : o.partialColor ? bindShaders(vs, partialFs)
                                              : bindShaders(vs, fs);
   const Framebuffer fb = o.aliasedSlots ? Framebuffer{{&color, &color}, &ds} : Framebuffer{{&color}, &ds};
@@ -352,6 +365,13 @@ TEST(FastPath, StencilFallsBackToQuadsAndMatches) {
 TEST(FastPath, DiscardAndShaderDepthMatch) {
   SceneOptions o;
   o.discard = true;
+  expectAllConfigsMatch(o);
+}
+
+// Discard moves the depth test after the shader; the spans shaded together then test each its own depths.
+TEST(FastPath, DiscardWithInterpolatedDepthMatches) {
+  SceneOptions o;
+  o.discardOnly = true;
   expectAllConfigsMatch(o);
 }
 

@@ -149,7 +149,6 @@ void FragmentBackend::resolveSpanTargets() {
     s.constant = readsFactor(b, isConstantFactor);
     if (s.src1) clearedColors_ = std::max(clearedColors_, 2);
   }
-  clearsColor0_ = clearedColors_ > 0 && !color0Unorm8_;
   wholeStore_ = spanTargetCount_ == 1 && spanTargets_[0].blend == SpanTarget::Blend::Off &&
                 spanTargets_[0].writeBytes == ~0u;
   if (depthStencilActive_) {
@@ -355,7 +354,7 @@ void FragmentBackend::writeColors(int qx, int qy, uint32_t mask, const FragmentO
 
 template <int N>
 void FragmentBackend::shadeSpan(int qx, int qy, uint32_t coverage, FragmentInput<Float<N>>& in, Float<N> z) {
-  shadeSpanInline<N>(qx, qy, coverage, in, z);
+  shadeSpans<N, 1>(SpanBatch<1>{{qx}, {qy}, {coverage}}, &in, &z);
 }
 
 template void FragmentBackend::shadeSpan<8>(int, int, uint32_t, FragmentInput<Float<8>>&, Float<8>);

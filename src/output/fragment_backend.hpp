@@ -12,6 +12,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 
 #include <tessera/pipeline/resources.hpp>
@@ -68,10 +69,17 @@ class alignas(64) FragmentBackend {
   // NaN (as fragCoord does for a shader that does not read it).
   bool readsDepth() const { return readsDepth_; }
   template <int N> void shadeSpan(int qx, int qy, uint32_t coverage, FragmentInput<Float<N>>& in, Float<N> z);
-  // shadeSpan, always inlined (fragment_backend_spans.hpp): for the loop over a whole block's spans.
+  // The spans of one 8x8 block whose 64 pixels are all covered and lie in the targets: kBlockSpans<N>
+  // of N lanes (N = 8 or 16), span s with its top-left pixel at blockSpanX<N>(bx, s), blockSpanY<N>(by, s),
+  // its inputs in[s] and its depths z[s]. The pixels are those of shadeSpan on each span in turn; the
+  // shader is called once for the block. Always inlined (fragment_backend_spans.hpp), into the
+  // rasterizer's function for whole blocks.
+  template <int N> static constexpr int kBlockSpans = 64 / N;
+  template <int N> static constexpr int blockSpanX(int bx, int s) { return bx + (s % (16 / N)) * (N / 2); }
+  template <int N> static constexpr int blockSpanY(int by, int s) { return by + 2 * (s / (16 / N)); }
   template <int N>
-  [[gnu::always_inline]] inline void shadeSpanInline(int qx, int qy, uint32_t coverage,
-                                                     FragmentInput<Float<N>>& in, Float<N> z);
+  [[gnu::always_inline]] inline void shadeBlockInline(int bx, int by, FragmentInput<Float<N>>* in,
+                                                      const Float<N>* z);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -163,12 +171,27 @@ class alignas(64) FragmentBackend {
     uint32_t writeBytes = 0;  // the written channels' bytes
   };
   void resolveSpanTargets();
-  // Always inlined into shadeSpan, their one caller: called, each would pass
-  // its vectors of 8 or 16 lanes through memory on every span.
+  // The most spans shaded together.
+  static constexpr int kBatchSpans = 4;
+  // K spans of disjoint pixels, shaded together: span s has its top-left pixel at (qx[s], qy[s]) and the
+  // lanes coverage[s].
+  template <int K> struct SpanBatch {
+    int qx[K], qy[K];
+    uint32_t coverage[K];
+  };
+  // Always inlined into shadeSpan and shadeBlockInline: called, each would
+  // pass its vectors of 8 or 16 lanes through memory on every span.
+  template <int N, int K>
+  [[gnu::always_inline]] inline void shadeSpans(const SpanBatch<K>& at, FragmentInput<Float<N>>* in,
+                                                const Float<N>* z);
   template <int N>
   [[gnu::always_inline]] inline uint32_t testSpanDepth(int qx, int qy, Float<N> depth, uint32_t lanes);
+  template <int N, int K>
+  [[gnu::always_inline]] inline void writeSpanColors(const SpanBatch<K>& at, const uint32_t live[K],
+                                                     const FragmentOutput<Float<N>>* out);
   template <int N>
-  [[gnu::always_inline]] inline void writeSpanColors(int qx, int qy, uint32_t live,
+  [[gnu::always_inline]] inline void writeTargetSpan(const SpanTarget& target, const PixelWindow& pixels,
+                                                     int qx, int qy, uint32_t live,
                                                      const FragmentOutput<Float<N>>& out);
 
   const Framebuffer& fb_;
@@ -178,15 +201,14 @@ class alignas(64) FragmentBackend {
   float minDepth_, maxDepth_;
   int width_ = 0, height_ = 0;
   int samples_ = 1;
-  // The spans' shader outputs, kept so that each span clears only the colours
-  // it can read (a FragmentOutput is 2 KiB at 16 lanes).
-  FragmentOutput<Float<8>> out8_;
-  FragmentOutput<Float<16>> out16_;
-  // The colours a span resets, [0, clearedColors_): the bound targets', and [1] if a blend reads it;
-  // colour 0 only where clearsColor0_, not where the shader writes it as words (color0Unorm8), which
-  // replace it.
+  // The spans' shader outputs, a batch's worth at each width, kept so that
+  // each span clears only the colours it can read (a FragmentOutput is 2 KiB
+  // at 16 lanes).
+  std::array<FragmentOutput<Float<8>>, kBatchSpans> out8_;
+  std::array<FragmentOutput<Float<16>>, kBatchSpans> out16_;
+  // The colours a span resets, [0, clearedColors_): the bound targets', and [1] if a blend reads it
+  // (the shader's entry resets colour 0 as color0Unorm8 where the shader writes it as words).
   int clearedColors_ = 0;
-  bool clearsColor0_ = false;
   // One span target, blending off, every channel written: a covered span's store is its words alone.
   bool wholeStore_ = false;
   SpanTarget spanTargets_[kMaxColorTargets];

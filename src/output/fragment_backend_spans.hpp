@@ -1,5 +1,6 @@
-// The fast path's span step of FragmentBackend (shadeSpan), in a header so that
-// the rasterizer's loop over a whole block can have it inlined.
+// The fast path's span steps of FragmentBackend (shadeSpan, shadeBlockInline),
+// in a header so that the rasterizer's function for whole blocks can have them
+// inlined.
 #pragma once
 
 #include <bit>
@@ -12,61 +13,99 @@
 namespace tessera::output {
 
 template <int N>
-inline void FragmentBackend::shadeSpanInline(int qx, int qy, uint32_t coverage, FragmentInput<Float<N>>& in,
-                                             Float<N> z) {
+inline void FragmentBackend::shadeBlockInline(int bx, int by, FragmentInput<Float<N>>* in,
+                                              const Float<N>* z) {
+  // Batches of four spans (the block's rows at 16 lanes, two rows at 8): measured, eight spans of 8 lanes
+  // at once ran 1.1x slower than one at a time, four at once no slower.
+  constexpr int K = kBatchSpans;
+  static_assert(kBlockSpans<N> % K == 0, "whole batches");
+  for (int first = 0; first < kBlockSpans<N>; first += K) {
+    SpanBatch<K> at;
+    for (int s = 0; s < K; ++s) {
+      at.qx[s] = blockSpanX<N>(bx, first + s);
+      at.qy[s] = blockSpanY<N>(by, first + s);
+      at.coverage[s] = (1u << N) - 1u;
+    }
+    shadeSpans<N, K>(at, in + first, z + first);
+  }
+}
+
+// Each step runs over the batch's spans before the next: the spans' pixels are
+// disjoint, so the order changes no pixel and no counter, and the shader runs
+// in one call, where the values it needs stay in registers.
+template <int N, int K>
+inline void FragmentBackend::shadeSpans(const SpanBatch<K>& at, FragmentInput<Float<N>>* in,
+                                        const Float<N>* zIn) {
   using F = Float<N>;
   using L = span::Lanes<N>;
-  if (readsFragCoord_) {
-    const bool openGL = state_.raster.convention == Convention::OpenGL;
-    in.fragCoord.x = F(float(qx) + 0.5f) + L::offsetX();
-    const F yImage = F(float(qy) + 0.5f) + L::offsetY();
-    in.fragCoord.y = openGL ? F(float(height_)) - yImage : yImage;
+  static_assert(K <= kBatchSpans, "a batch is at most kBatchSpans spans");
+  constexpr uint32_t kAllLanes = (1u << N) - 1u;
+  F z[K];
+  uint32_t live[K];
+  uint32_t shaded = 0;  // bit s: span s has live lanes
+  // The small loops over the batch are unrolled: a span's values stay in registers, and the constants are
+  // set up once for the batch. (The colour writes' loop is not: see writeSpanColors.)
+#pragma GCC unroll 8
+  for (int s = 0; s < K; ++s) {
+    if (readsFragCoord_) {
+      const bool openGL = state_.raster.convention == Convention::OpenGL;
+      in[s].fragCoord.x = F(float(at.qx[s]) + 0.5f) + L::offsetX();
+      const F yImage = F(float(at.qy[s]) + 0.5f) + L::offsetY();
+      in[s].fragCoord.y = openGL ? F(float(height_)) - yImage : yImage;
+    }
+    in[s].convention = state_.raster.convention;
+    z[s] = simd::clamp(zIn[s], F(minDepth_), F(maxDepth_));
+    live[s] = at.coverage[s];
+    if (earlyTests_ && depthStencilActive_) live[s] = testSpanDepth<N>(at.qx[s], at.qy[s], z[s], live[s]);
+    if (live[s]) shaded |= 1u << s;
   }
-  in.convention = state_.raster.convention;
-  z = simd::clamp(z, F(minDepth_), F(maxDepth_));
-
-  uint32_t live = coverage;
-  if (earlyTests_ && depthStencilActive_) {
-    live = testSpanDepth<N>(qx, qy, z, live);
-    if (!live) return;
-  }
+  if (!shaded) return;
 
   // The reference path gives the shader a zeroed FragmentOutput; only the
   // colours read below (those of bound targets, and colours[1] for dual-source
-  // blending; colour 0 as color0Unorm8 for a shader that declares kColor0Unorm8)
-  // and the discard mask matter, so only they are reset.
-  FragmentOutput<F>& out = [this]() -> FragmentOutput<F>& {
+  // blending) and the discard mask matter, and the shader's entry resets them.
+  FragmentOutput<F>* const out = [this]() {
     if constexpr (N == 8) {
-      return out8_;
+      return out8_.data();
     } else {
-      return out16_;
+      return out16_.data();
     }
   }();
-  if (clearsColor0_) out.colors[0] = Vec4<F>();
-  for (int t = 1; t < clearedColors_; ++t) out.colors[size_t(t)] = Vec4<F>();
-  if (color0Unorm8_) out.color0Unorm8 = simd::Int<N>(0);
-  out.discarded = simd::MaskOf<F>();
-  out.depth = readsDepth_ ? z : F(std::numeric_limits<float>::quiet_NaN());
+  uint64_t quads = 0, fragments = 0;
+#pragma GCC unroll 8
+  for (int s = 0; s < K; ++s) {
+    if (!live[s]) continue;
+    out[s].depth = readsDepth_ ? z[s] : F(std::numeric_limits<float>::quiet_NaN());
+    quads += uint64_t(live[s] == kAllLanes ? N / 4 : span::quadsWithLanes<N>(live[s]));
+    fragments += uint64_t(std::popcount(live[s]));
+  }
   // Counted on either side of the call: two adjacent counters updated together become one vector add,
   // which takes three times the instructions of two scalar ones.
-  stats_.quadsShaded += uint64_t(span::quadsWithLanes<N>(live));
+  stats_.quadsShaded += quads;
   if constexpr (N == 8) {
-    shaders_.table->fragment8(shaders_.fragmentShader, in, out);
+    shaders_.table->fragment8(shaders_.fragmentShader, in, out, shaded, clearedColors_);
   } else {
-    shaders_.table->fragment16(shaders_.fragmentShader, in, out);
+    shaders_.table->fragment16(shaders_.fragmentShader, in, out, shaded, clearedColors_);
   }
-  stats_.fragmentsShaded += uint64_t(std::popcount(live));
+  stats_.fragmentsShaded += fragments;
 
-  if (!earlyTests_) {
-    const uint32_t killed = live & simd::bits(out.discarded);
-    stats_.fragmentsDiscarded += uint64_t(std::popcount(killed));
-    live &= ~killed;
-    const F fragDepth = shaders_.table->writesDepth ? simd::clamp(out.depth, F(minDepth_), F(maxDepth_)) : z;
-    if (depthStencilActive_) live = testSpanDepth<N>(qx, qy, fragDepth, live);
+  uint64_t passed = 0;
+#pragma GCC unroll 8
+  for (int s = 0; s < K; ++s) {
+    if (!live[s]) continue;
+    if (!earlyTests_) {
+      const uint32_t killed = live[s] & simd::bits(out[s].discarded);
+      stats_.fragmentsDiscarded += uint64_t(std::popcount(killed));
+      live[s] &= ~killed;
+      const F fragDepth =
+          shaders_.table->writesDepth ? simd::clamp(out[s].depth, F(minDepth_), F(maxDepth_)) : z[s];
+      if (depthStencilActive_) live[s] = testSpanDepth<N>(at.qx[s], at.qy[s], fragDepth, live[s]);
+    }
+    passed += uint64_t(std::popcount(live[s]));
   }
-  if (!live) return;
-  stats_.fragmentsPassed += uint64_t(std::popcount(live));
-  writeSpanColors<N>(qx, qy, live, out);
+  if (!passed) return;
+  stats_.fragmentsPassed += passed;
+  writeSpanColors<N, K>(at, live, out);
 }
 
 // The span's depth test and write (no stencil on spans): returns the lanes
@@ -99,87 +138,107 @@ inline uint32_t FragmentBackend::testSpanDepth(int qx, int qy, Float<N> depth, u
   return pass;
 }
 
-// The span's colour writes: per lane the reference path's conversion, blend
-// and write-mask merge of each target.
+// The spans' colour writes: per lane the reference path's conversion, blend
+// and write-mask merge of each target. Target by target, so that a target's
+// constants and branches are set up once for the batch.
+template <int N, int K>
+inline void FragmentBackend::writeSpanColors(const SpanBatch<K>& at, const uint32_t live[K],
+                                             const FragmentOutput<Float<N>>* out) {
+  using L = span::Lanes<N>;
+  constexpr uint32_t kAllLanes = (1u << N) - 1u;
+  uint32_t pending = 0;  // bit s: span s has lanes to write
+#pragma GCC unroll 8
+  for (int s = 0; s < K; ++s) {
+    if (wholeStore_ && live[s] == kAllLanes) {
+      // The common opaque draw: one target, every byte of the span overwritten.
+      const SpanTarget& target = spanTargets_[0];
+      const PixelWindow& pixels = colorWindow_[target.output];
+      uint32_t* const row0 = pixels.at(at.qx[s], at.qy[s]);
+      L::scatter(row0, row0 + pixels.pitch,
+                 target.words ? span::asWords<N>(out[s].color0Unorm8)
+                              : span::pack<N>(out[s].colors[size_t(target.output)]));
+    } else if (live[s]) {
+      pending |= 1u << s;
+    }
+  }
+  if (!pending) return;
+  for (int t = 0; t < spanTargetCount_; ++t) {
+    // Copies: the pixel stores may alias the members, which would be reloaded for every span.
+    const SpanTarget target = spanTargets_[t];
+    const PixelWindow pixels = colorWindow_[target.output];
+    // Not unrolled: K copies of a blend's code would not stay in the instruction cache.
+#pragma GCC unroll 1
+    for (int s = 0; s < K; ++s) {
+      if ((pending >> s) & 1u) writeTargetSpan<N>(target, pixels, at.qx[s], at.qy[s], live[s], out[s]);
+    }
+  }
+}
+
+// One span's writes to one target, whose pixels are `pixels`.
 template <int N>
-inline void FragmentBackend::writeSpanColors(int qx, int qy, uint32_t live,
-                                             const FragmentOutput<Float<N>>& out) {
+inline void FragmentBackend::writeTargetSpan(const SpanTarget& target, const PixelWindow& pixels, int qx,
+                                             int qy, uint32_t live, const FragmentOutput<Float<N>>& out) {
   using F = Float<N>;
   using L = span::Lanes<N>;
   constexpr uint32_t kAllLanes = (1u << N) - 1u;
-  if (wholeStore_ && live == kAllLanes) {
-    // The common opaque draw: one target, every byte of the span overwritten. Taken before the loop,
-    // which would otherwise set up the blends' operands on every span.
-    const SpanTarget& target = spanTargets_[0];
-    const PixelWindow& pixels = colorWindow_[target.output];
-    uint32_t* const row0 = pixels.at(qx, qy);
-    L::scatter(
-        row0, row0 + pixels.pitch,
-        target.words ? span::asWords<N>(out.color0Unorm8) : span::pack<N>(out.colors[size_t(target.output)]));
+  uint32_t* const row0 = pixels.at(qx, qy);
+  uint32_t* const row1 = row0 + pixels.pitch;
+  const typename L::Words lanes = L::laneWords(live);
+  if (target.words && target.blend == SpanTarget::Blend::Off) {
+    // Colour 0 of a shader that writes it as RGBA8 words: stored as they are (the bytes pack() gives for
+    // their floats).
+    const typename L::Words words = span::asWords<N>(out.color0Unorm8);
+    if (live == kAllLanes && target.writeBytes == ~0u) {
+      L::scatter(row0, row1, words);
+    } else {
+      const typename L::Words write = lanes & target.writeBytes;
+      L::scatter(row0, row1, (words & write) | (L::gather(row0, row1) & ~write));
+    }
     return;
   }
-  const typename L::Words lanes = L::laneWords(live);
-  for (int t = 0; t < spanTargetCount_; ++t) {
-    const SpanTarget& target = spanTargets_[t];
-    const PixelWindow& pixels = colorWindow_[target.output];
-    uint32_t* const row0 = pixels.at(qx, qy);
-    uint32_t* const row1 = row0 + pixels.pitch;
-    if (target.words && target.blend == SpanTarget::Blend::Off) {
-      // Colour 0 of a shader that writes it as RGBA8 words: stored as they are (the bytes pack() gives for
-      // their floats).
-      const typename L::Words words = span::asWords<N>(out.color0Unorm8);
-      if (live == kAllLanes && target.writeBytes == ~0u) {
-        L::scatter(row0, row1, words);
-      } else {
-        const typename L::Words write = lanes & target.writeBytes;
-        L::scatter(row0, row1, (words & write) | (L::gather(row0, row1) & ~write));
-      }
-      continue;
-    }
-    Vec4<F> color = out.colors[size_t(target.output)];
-    if (target.blend == SpanTarget::Blend::Off && live == kAllLanes && target.writeBytes == ~0u) {
-      // Every byte of the span is overwritten: the stored words are not needed.
-      L::scatter(row0, row1, span::pack<N>(color));
-      continue;
-    }
-    const typename L::Words old = L::gather(row0, row1);
-    typename L::Words packed;
-    if (target.blend == SpanTarget::Blend::Off) {
-      packed = span::pack<N>(color);
-    } else {
-      if (target.words) color = unpackUnorm8(out.color0Unorm8);  // blended as the floats it stands for
-      BlendSources<F> s;
-      s.src = span::clamp01(color);
-      s.dst = {span::channel<N>(old, 0), span::channel<N>(old, 1), span::channel<N>(old, 2),
-               span::channel<N>(old, 3)};
-      if (target.blend == SpanTarget::Blend::Over) {
-        // blend() with factors (SrcAlpha or One, OneMinusSrcAlpha) and Add:
-        // the same products and sums (a factor of one multiplies exactly).
-        const F one(1.0f);
-        const F a = s.src.w, inverse = one - a;
-        const F colorFactor = target.overColorByAlpha ? a : one;
-        const F alphaFactor = target.overAlphaByAlpha ? a : one;
-        color = {s.src.x * colorFactor + s.dst.x * inverse, s.src.y * colorFactor + s.dst.y * inverse,
-                 s.src.z * colorFactor + s.dst.z * inverse, s.src.w * alphaFactor + s.dst.w * inverse};
-        // With both factors in [0, 1] that sum to one, each rounded term is at
-        // most its factor, and their sum at most fl(a + fl(1 - a)) <= 1 + 2^-23
-        // (no NaN: the source is clamped, the destination read from bytes):
-        // the pack needs no clamp. A colour by one (premultiplied) can exceed 1.
-        packed = target.overColorByAlpha ? span::packInRange<N>(color) : span::pack<N>(color);
-      } else {
-        if (target.src1) s.src1 = span::clamp01(out.colors[1]);
-        if (target.constant) {
-          const Vec4f& k = state_.blend.constant;
-          s.constant = span::clamp01(Vec4<F>(k.x, k.y, k.z, k.w));
-        }
-        color = blend(state_.blend.targets[size_t(target.output)], s);
-        packed = span::pack<N>(color);
-      }
-    }
-    // Masked channels and lanes keep the stored bytes.
-    const typename L::Words write = lanes & target.writeBytes;
-    L::scatter(row0, row1, (packed & write) | (old & ~write));
+  Vec4<F> color = out.colors[size_t(target.output)];
+  if (target.blend == SpanTarget::Blend::Off && live == kAllLanes && target.writeBytes == ~0u) {
+    // Every byte of the span is overwritten: the stored words are not needed.
+    L::scatter(row0, row1, span::pack<N>(color));
+    return;
   }
+  const typename L::Words old = L::gather(row0, row1);
+  typename L::Words packed;
+  if (target.blend == SpanTarget::Blend::Off) {
+    packed = span::pack<N>(color);
+  } else {
+    if (target.words) color = unpackUnorm8(out.color0Unorm8);  // blended as the floats it stands for
+    BlendSources<F> s;
+    s.src = span::clamp01(color);
+    s.dst = {span::channel<N>(old, 0), span::channel<N>(old, 1), span::channel<N>(old, 2),
+             span::channel<N>(old, 3)};
+    if (target.blend == SpanTarget::Blend::Over) {
+      // blend() with factors (SrcAlpha or One, OneMinusSrcAlpha) and Add:
+      // the same products and sums (a factor of one multiplies exactly).
+      const F one(1.0f);
+      const F a = s.src.w, inverse = one - a;
+      const F colorFactor = target.overColorByAlpha ? a : one;
+      const F alphaFactor = target.overAlphaByAlpha ? a : one;
+      color = {s.src.x * colorFactor + s.dst.x * inverse, s.src.y * colorFactor + s.dst.y * inverse,
+               s.src.z * colorFactor + s.dst.z * inverse, s.src.w * alphaFactor + s.dst.w * inverse};
+      // With both factors in [0, 1] that sum to one, each rounded term is at
+      // most its factor, and their sum at most fl(a + fl(1 - a)) <= 1 + 2^-23
+      // (no NaN: the source is clamped, the destination read from bytes):
+      // the pack needs no clamp. A colour by one (premultiplied) can exceed 1.
+      packed = target.overColorByAlpha ? span::packInRange<N>(color) : span::pack<N>(color);
+    } else {
+      if (target.src1) s.src1 = span::clamp01(out.colors[1]);
+      if (target.constant) {
+        const Vec4f& k = state_.blend.constant;
+        s.constant = span::clamp01(Vec4<F>(k.x, k.y, k.z, k.w));
+      }
+      color = blend(state_.blend.targets[size_t(target.output)], s);
+      packed = span::pack<N>(color);
+    }
+  }
+  // Masked channels and lanes keep the stored bytes.
+  const typename L::Words write = lanes & target.writeBytes;
+  L::scatter(row0, row1, (packed & write) | (old & ~write));
 }
 
 }  // namespace tessera::output

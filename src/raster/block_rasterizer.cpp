@@ -236,24 +236,27 @@ void shadeSpan(const setup::TriangleInterpolator& interpolate, const SpanOffsets
 }
 
 // A block whose 64 pixels are all covered and inside the targets: its four
-// rows of quads as whole spans, one of 16 lanes or two of 8 per row. A
-// function of its own, where its values stay in registers: in the block loop
-// of rasterizeTriangleBlocks they are spilled and reloaded around every span.
+// rows of quads as whole spans, one of 16 lanes or two of 8 per row, shaded
+// together. A function of its own, where its values stay in registers: in the
+// block loop of rasterizeTriangleBlocks they are spilled and reloaded around
+// every span.
 template <int N>
 [[gnu::noinline]] void shadeWholeBlock(const setup::TriangleInterpolator& interpolate,
                                        const SpanOffsets<N>& offsets, const int64_t blockCorner[3],
                                        const int64_t stepX[3], const int64_t stepY[3], bool interpolates,
-                                       int bx, int by, FragmentInput<Float<N>>& in,
+                                       int bx, int by, FragmentInput<Float<N>>* in,
                                        output::FragmentBackend& backend) {
-  constexpr uint32_t kAllLanes = (1u << N) - 1u;
-  for (int qy = by; qy < by + kBlockSize; qy += 2) {
-    for (int qx = bx; qx < bx + kBlockSize; qx += N / 2) {
-      int64_t e[3];
-      for (int i = 0; i < 3; ++i) e[i] = blockCorner[i] + (qx - bx) * stepX[i] + (qy - by) * stepY[i];
-      backend.shadeSpanInline<N>(qx, qy, kAllLanes, in,
-                                 interpolateSpan<N>(interpolate, offsets, e, interpolates, in));
-    }
+  using Backend = output::FragmentBackend;
+  constexpr int K = Backend::kBlockSpans<N>;
+  Float<N> z[K];
+#pragma GCC unroll 8
+  for (int s = 0; s < K; ++s) {
+    const int dx = Backend::blockSpanX<N>(bx, s) - bx, dy = Backend::blockSpanY<N>(by, s) - by;
+    int64_t e[3];
+    for (int i = 0; i < 3; ++i) e[i] = blockCorner[i] + dx * stepX[i] + dy * stepY[i];
+    z[s] = interpolateSpan<N>(interpolate, offsets, e, interpolates, in[s]);
   }
+  backend.shadeBlockInline<N>(bx, by, in, z);
 }
 
 }  // namespace
@@ -343,19 +346,19 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
   }
 
   FragmentInput<FragmentLanes>& in = scratch.in4;
-  FragmentInput<Float<8>>& in8 = scratch.in8;
-  FragmentInput<Float<16>>& in16 = scratch.in16;
+  FragmentInput<Float<8>>* const in8 = scratch.in8.data();
+  FragmentInput<Float<16>>* const in16 = scratch.in16.data();
   // A shader that does not read fragCoord sees NaN there (its default), not what an earlier draw left.
   if (backend.readsFragCoord()) {
     scratch.fragCoordWritten = true;
   } else if (scratch.fragCoordWritten) {
     in = FragmentInput<FragmentLanes>{};
-    in8 = FragmentInput<Float<8>>{};
-    in16 = FragmentInput<Float<16>>{};
+    scratch.in8.fill(FragmentInput<Float<8>>{});
+    scratch.in16.fill(FragmentInput<Float<16>>{});
     scratch.fragCoordWritten = false;
   }
-  in.frontFacing = in8.frontFacing = in16.frontFacing = t.frontFacing;
-  in.primitiveId = in8.primitiveId = in16.primitiveId = info.primitiveId;
+  in.frontFacing = t.frontFacing;
+  in.primitiveId = info.primitiveId;
   const bool spans = laneWidth > 4 && backend.spans();
   SpanOffsets<8>& offsets8 = scratch.offsets8;
   SpanOffsets<16>& offsets16 = scratch.offsets16;
@@ -367,10 +370,22 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
                                                 backend.readsFragCoord());
   // Spans of a draw with only flat varyings that reads no depth (W2) need no interpolation at all.
   const bool spansInterpolate = backend.readsDepth() || interpolate.interpolatesVaryings();
-  // The flat varyings go into each width's inputs once, on its first use.
-  bool flat4 = false, flat8 = false, flat16 = false;
-  auto withFlat = [&](auto& input, bool& written) -> const setup::TriangleInterpolator& {
+  // The triangle's own values (facing, primitive id, flat varyings) go into
+  // the spans' inputs once, on their first use: inputs [0, count) of a width
+  // whose first `ready` have them.
+  bool flat4 = false;
+  int ready8 = 0, ready16 = 0;
+  auto withFlat = [&](FragmentInput<FragmentLanes>& input,
+                      bool& written) -> const setup::TriangleInterpolator& {
     if (!written) interpolate.writeFlat(info.flat, input), written = true;
+    return interpolate;
+  };
+  auto withTriangle = [&](auto* inputs, int count, int& ready) -> const setup::TriangleInterpolator& {
+    for (; ready < count; ++ready) {
+      inputs[ready].frontFacing = t.frontFacing;
+      inputs[ready].primitiveId = info.primitiveId;
+      interpolate.writeFlat(info.flat, inputs[ready]);
+    }
     return interpolate;
   };
   // Edge steps between a block's rows of quads and between the two 8-lane
@@ -439,11 +454,13 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
       }
       if (whole && blockSpans && by + kBlockSize <= backend.height()) {
         if (laneWidth == 16) {
-          shadeWholeBlock<16>(withFlat(in16, flat16), offsets16.get(stepX, stepY), spanRow, stepX, stepY,
-                              spansInterpolate, bx, by, in16, backend);
+          shadeWholeBlock<16>(withTriangle(in16, output::FragmentBackend::kBlockSpans<16>, ready16),
+                              offsets16.get(stepX, stepY), spanRow, stepX, stepY, spansInterpolate, bx, by,
+                              in16, backend);
         } else {
-          shadeWholeBlock<8>(withFlat(in8, flat8), offsets8.get(stepX, stepY), spanRow, stepX, stepY,
-                             spansInterpolate, bx, by, in8, backend);
+          shadeWholeBlock<8>(withTriangle(in8, output::FragmentBackend::kBlockSpans<8>, ready8),
+                             offsets8.get(stepX, stepY), spanRow, stepX, stepY, spansInterpolate, bx, by, in8,
+                             backend);
         }
       } else {
         for (int qy = qy0; qy < y1; qy += 2) {
@@ -455,17 +472,17 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
             const uint32_t left = whole ? 0xffu : spanCoverage8(mask, shift);
             const uint32_t right = whole ? 0xffu : spanCoverage8(mask, shift + 4);
             if (laneWidth == 16 && left && right) {
-              shadeSpan<16>(withFlat(in16, flat16), offsets16.get(stepX, stepY), spanRow, spansInterpolate,
-                            bx, qy, left | (right << 8), in16, backend);
+              shadeSpan<16>(withTriangle(in16, 1, ready16), offsets16.get(stepX, stepY), spanRow,
+                            spansInterpolate, bx, qy, left | (right << 8), *in16, backend);
             } else {
               if (left)
-                shadeSpan<8>(withFlat(in8, flat8), offsets8.get(stepX, stepY), spanRow, spansInterpolate, bx,
-                             qy, left, in8, backend);
+                shadeSpan<8>(withTriangle(in8, 1, ready8), offsets8.get(stepX, stepY), spanRow,
+                             spansInterpolate, bx, qy, left, *in8, backend);
               if (right) {
                 int64_t e[3];
                 for (int i = 0; i < 3; ++i) e[i] = spanRow[i] + halfStepX[i];
-                shadeSpan<8>(withFlat(in8, flat8), offsets8.get(stepX, stepY), e, spansInterpolate, bx + 4,
-                             qy, right, in8, backend);
+                shadeSpan<8>(withTriangle(in8, 1, ready8), offsets8.get(stepX, stepY), e, spansInterpolate,
+                             bx + 4, qy, right, *in8, backend);
               }
             }
           } else {

@@ -42,11 +42,13 @@ template <int N> struct SpanOffsets {
 
 // Per-thread storage of the fast rasterizer, kept between triangles: the
 // fragment inputs at each width are 0.5 to 2 KiB and the span offsets
-// hundreds of bytes, too much to clear for every small triangle.
+// hundreds of bytes, too much to clear for every small triangle. A block's
+// worth of span inputs at 8 and 16 lanes, for its spans shaded together; a
+// span on its own takes the first.
 struct BlockRasterScratch {
   FragmentInput<Float<4>> in4;
-  FragmentInput<Float<8>> in8;
-  FragmentInput<Float<16>> in16;
+  std::array<FragmentInput<Float<8>>, output::FragmentBackend::kBlockSpans<8>> in8;
+  std::array<FragmentInput<Float<16>>, output::FragmentBackend::kBlockSpans<16>> in16;
   SpanOffsets<8> offsets8;
   SpanOffsets<16> offsets16;
   bool fragCoordWritten = false;  // the inputs' fragCoord holds values (else its NaN default)

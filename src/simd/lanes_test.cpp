@@ -40,6 +40,32 @@ template <int N> void expectLanewiseEqualsScalar() {
   }
 }
 
+// mulAddExactProduct with an exact product (integers times powers of two) gives the separate multiply and
+// add's bits, fused or not; the sums are chosen to round, so a second rounding would show.
+template <int N> void expectExactProductSumsRoundOnce() {
+  for (int s = 0; s < 64; ++s) {
+    Float<N> a, b, c;
+    for (int i = 0; i < N; ++i) {
+      a.set(i, float((s * 37 + i * 11) % 256));
+      b.set(i, std::ldexp(1.0f, -((s + i) % 20)));
+      c.set(i, float(s + 1) * 0x1.010102p-16f * float(i + 3) - (i % 3 == 0 ? 0.75f : 0.0f));
+    }
+    const Float<N> r = mulAddExactProduct(a, b, c);
+    for (int i = 0; i < N; ++i) {
+      const float expected = a[i] * b[i] + c[i];  // -ffp-contract=off: two roundings, the first exact
+      EXPECT_EQ(std::bit_cast<uint32_t>(r[i]), std::bit_cast<uint32_t>(expected))
+          << "N=" << N << " lane " << i;
+    }
+  }
+}
+
+TEST(Lanes, MultiplyAddOfAnExactProductRoundsOnceAtEveryWidth) {
+  expectExactProductSumsRoundOnce<1>();
+  expectExactProductSumsRoundOnce<4>();
+  expectExactProductSumsRoundOnce<8>();
+  expectExactProductSumsRoundOnce<16>();
+}
+
 TEST(Lanes, EveryWidthComputesTheScalarBitsPerLane) {
   expectLanewiseEqualsScalar<1>();
   expectLanewiseEqualsScalar<4>();

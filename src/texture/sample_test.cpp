@@ -811,13 +811,15 @@ Texture noiseTexture(TextureDesc desc) {
   return t;
 }
 
-// The vectorised RGBA8 path converts c / 255 as c 2^-8 + c 0x1.010102p-16 (no division): the same float as
-// the division and texel::decode's table, for every c.
+// The vectorised RGBA8 path converts c / 255 as c 2^-8 + c 0x1.010102p-16 (no division; one FMA where the
+// build has it): the same float as the division and texel::decode's table, for every c and at every width.
 TEST(SamplerDeterminism, UNorm8WithoutDivisionIsExact) {
   for (int c = 0; c < 256; ++c) {
     const float expected = float(c) / 255.0f;
     EXPECT_EQ(unorm8ToFloat(float(c)), expected) << c;
+    EXPECT_EQ(unorm8ToFloat(Float<4>(float(c)))[3], expected) << c;
     EXPECT_EQ(unorm8ToFloat(Float<8>(float(c)))[5], expected) << c;
+    EXPECT_EQ(unorm8ToFloat(Float<16>(float(c)))[13], expected) << c;
     EXPECT_EQ(texel::kUNorm8ToFloat[size_t(c)], expected) << c;
   }
 }

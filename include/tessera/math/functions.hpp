@@ -45,9 +45,9 @@ concept LaneFloat = std::same_as<F, float> || std::same_as<F, simd::Float<1>> ||
 // c / 255 for the integers c in [0, 255] (as floats, any lane type) without a division: c 2^-8 is
 // exact, c 0x1.010102p-16 is rounded once, and their rounded sum is the float nearest c / 255 for every
 // such c (texel::decode's table and ColorTarget::read's division; checked for all 256 by
-// sample_test.cpp), so every form gives the same bits.
+// sample_test.cpp), so every form gives the same bits. The exact product lets the sum be one FMA.
 template <class F> [[gnu::always_inline]] inline F unorm8ToFloat(F c) {
-  return c * F(0x1p-8f) + c * F(0x1.010102p-16f);
+  return simd::mulAddExactProduct(c, F(0x1p-8f), c * F(0x1.010102p-16f));
 }
 
 namespace detail::fn {

@@ -21,6 +21,7 @@
 #pragma once
 
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <limits>
 #include <type_traits>
@@ -97,6 +98,19 @@ template <int N>
 using FragmentFunction = void (*)(const void* shader, const FragmentInput<Float<N>>& in,
                                   FragmentOutput<Float<N>>& out);
 
+// The fast path's fragment entries shade a batch of spans (up to 32): in[s]
+// into out[s] for each set bit s of `spans`. Each out[s] starts as the
+// reference path's zeroed FragmentOutput in what the pipeline reads of it:
+// colours [0, colors) (colour 0 as color0Unorm8 for a shader that declares
+// kColor0Unorm8) and the discard mask; its depth is the caller's. One call per
+// batch: a call per span would cost its setup and, as every vector register
+// is caller-saved, the back end's constants reloaded after each. The resets
+// are made here, next to the inlined shader, so that the compiler drops
+// those the shader overwrites.
+template <int N>
+using FragmentSpansFunction = void (*)(const void* shader, const FragmentInput<Float<N>>* in,
+                                       FragmentOutput<Float<N>>* out, uint32_t spans, int colors);
+
 template <int N>
 using VertexFunction = void (*)(const void* shader, const VertexInput<Float<N>>& in,
                                 VertexOutput<Float<N>>& out);
@@ -105,10 +119,10 @@ struct ShaderTable {
   void (*vertex)(const void* shader, const VertexInput<VertexLanes>& in, VertexOutput<VertexLanes>& out);
   VertexFunction<8> vertex8;  // the fast path: 8 vertices at once
   FragmentFunction<4> fragment;
-  // The fast path's wider entries: 2 and 4 quads side by side, lanes 4q..4q+3
-  // being quad q (its pixels in quad lane order).
-  FragmentFunction<8> fragment8;
-  FragmentFunction<16> fragment16;
+  // The fast path's wider entries: spans of 2 and 4 quads side by side, lanes
+  // 4q..4q+3 being quad q (its pixels in quad lane order).
+  FragmentSpansFunction<8> fragment8;
+  FragmentSpansFunction<16> fragment16;
   int varyingCount;
   std::array<Interpolation, kMaxVaryings> interpolation;
   int colorOutputs;
@@ -160,9 +174,26 @@ template <class VS, class FS> struct ShaderTableFor {
   static void fragment(const void* s, const FragmentInput<Float<N>>& in, FragmentOutput<Float<N>>& out) {
     (*static_cast<const FS*>(s))(in, out);
   }
+  template <int N>
+  static void fragmentSpans(const void* s, const FragmentInput<Float<N>>* __restrict in,
+                            FragmentOutput<Float<N>>* __restrict out, uint32_t spans, int colors) {
+    const FS& shader = *static_cast<const FS*>(s);
+    for (; spans; spans &= spans - 1) {
+      FragmentOutput<Float<N>>& o = out[std::countr_zero(spans)];
+      for (int t = 1; t < colors; ++t) o.colors[size_t(t)] = Vec4<Float<N>>();
+      o.discarded = simd::MaskOf<Float<N>>();
+      // Colour 0 unconditionally, and last: a reset that the shader's own write to it follows is dropped.
+      if constexpr (color0Unorm8Of<FS>()) {
+        o.color0Unorm8 = simd::IntOf<Float<N>>(0);
+      } else {
+        o.colors[0] = Vec4<Float<N>>();
+      }
+      shader(in[std::countr_zero(spans)], o);
+    }
+  }
   static constexpr ShaderTable kTable{
-      &vertexN<1>,        &vertexN<8>,         &fragment<4>,           &fragment<8>,
-      &fragment<16>,      VS::kVaryingCount,   interpolationOf<VS>(),  colorOutputsOf<FS>(),
+      &vertexN<1>,        &vertexN<8>,         &fragment<4>,           &fragmentSpans<8>,
+      &fragmentSpans<16>, VS::kVaryingCount,   interpolationOf<VS>(),  colorOutputsOf<FS>(),
       mayDiscardOf<FS>(), writesDepthOf<FS>(), readsFragCoordOf<FS>(), color0Unorm8Of<FS>()};
 };
 }  // namespace detail

@@ -353,6 +353,27 @@ template <int N> Int<N> max(Int<N> a, Int<N> b) { return select(a > b, a, b); }
 
 template <class F> F clamp(F x, F lo, F hi) { return min(max(x, lo), hi); }
 
+// a * b + c for operands whose product a * b is exact (a float holds it, as it holds a small integer times
+// a power of two): the sum's one rounding is then the same fused or not, so this is one FMA instruction
+// where the target has FMA and a multiply and an add elsewhere, with the same bits. Not for other
+// operands: a fused a * b + c skips the product's rounding, and builds would differ.
+template <int N> Float<N> mulAddExactProduct(Float<N> a, Float<N> b, Float<N> c) {
+#if defined(__FMA__) && defined(__AVX__)
+  if constexpr (N > 1) {
+    return detail::byPieces<N>([](__m128 x, __m128 y, __m128 z) { return _mm_fmadd_ps(x, y, z); },
+                               [](__m256 x, __m256 y, __m256 z) { return _mm256_fmadd_ps(x, y, z); },
+#if defined(__AVX512F__)
+                               [](__m512 x, __m512 y, __m512 z) { return _mm512_fmadd_ps(x, y, z); },
+#else
+                               [](int, int, int) { return 0; },
+#endif
+                               a, b, c);
+  }
+#endif
+  return a * b + c;
+}
+inline float mulAddExactProduct(float a, float b, float c) { return a * b + c; }
+
 template <int N> Float<N> abs(Float<N> a) {
   TESSERA_SIMD_PIECES(N, a, _mm_andnot_ps(_mm_set1_ps(-0.0f), x), _mm256_andnot_ps(_mm256_set1_ps(-0.0f), x),
                       _mm512_abs_ps(x));
