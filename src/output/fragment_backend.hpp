@@ -72,8 +72,8 @@ class alignas(64) FragmentBackend {
   // The spans of one 8x8 block whose 64 pixels are all covered and lie in the targets: kBlockSpans<N>
   // of N lanes (N = 8 or 16), span s with its top-left pixel at blockSpanX<N>(bx, s), blockSpanY<N>(by, s),
   // its inputs in[s] and its depths z[s]. The pixels are those of shadeSpan on each span in turn; the
-  // shader is called once for the block. Always inlined (fragment_backend_spans.hpp), into the
-  // rasterizer's function for whole blocks.
+  // shader is called once for each batch of kBatchSpans spans (once a block at 16 lanes, twice at 8).
+  // Always inlined (fragment_backend_spans.hpp), into the rasterizer's function for whole blocks.
   template <int N> static constexpr int kBlockSpans = 64 / N;
   template <int N> static constexpr int blockSpanX(int bx, int s) { return bx + (s % (16 / N)) * (N / 2); }
   template <int N> static constexpr int blockSpanY(int by, int s) { return by + 2 * (s / (16 / N)); }

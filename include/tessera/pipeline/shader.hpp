@@ -98,8 +98,8 @@ template <int N>
 using FragmentFunction = void (*)(const void* shader, const FragmentInput<Float<N>>& in,
                                   FragmentOutput<Float<N>>& out);
 
-// The fast path's fragment entries shade a batch of spans (up to 32): in[s]
-// into out[s] for each set bit s of `spans`. Each out[s] starts as the
+// The fast path's fragment entries shade a batch of spans (the back end
+// passes up to four): in[s] into out[s] for each set bit s of `spans`. Each out[s] starts as the
 // reference path's zeroed FragmentOutput in what the pipeline reads of it:
 // colours [0, colors) (colour 0 as color0Unorm8 for a shader that declares
 // kColor0Unorm8) and the discard mask; its depth is the caller's. One call per
