@@ -357,8 +357,6 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
     scratch.in16.fill(FragmentInput<Float<16>>{});
     scratch.fragCoordWritten = false;
   }
-  in.frontFacing = t.frontFacing;
-  in.primitiveId = info.primitiveId;
   const bool spans = laneWidth > 4 && backend.spans();
   SpanOffsets<8>& offsets8 = scratch.offsets8;
   SpanOffsets<16>& offsets16 = scratch.offsets16;
@@ -371,15 +369,9 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
   // Spans of a draw with only flat varyings that reads no depth (W2) need no interpolation at all.
   const bool spansInterpolate = backend.readsDepth() || interpolate.interpolatesVaryings();
   // The triangle's own values (facing, primitive id, flat varyings) go into
-  // the spans' inputs once, on their first use: inputs [0, count) of a width
-  // whose first `ready` have them.
-  bool flat4 = false;
-  int ready8 = 0, ready16 = 0;
-  auto withFlat = [&](FragmentInput<FragmentLanes>& input,
-                      bool& written) -> const setup::TriangleInterpolator& {
-    if (!written) interpolate.writeFlat(info.flat, input), written = true;
-    return interpolate;
-  };
+  // the inputs once, on their first use: inputs [0, count) of a width whose
+  // first `ready` have them.
+  int ready4 = 0, ready8 = 0, ready16 = 0;
   auto withTriangle = [&](auto* inputs, int count, int& ready) -> const setup::TriangleInterpolator& {
     for (; ready < count; ++ready) {
       inputs[ready].frontFacing = t.frontFacing;
@@ -501,7 +493,7 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
                   l[i].set(3, float(e[i] + stepX[i] + stepY[i]));
                 }
                 FragmentLanes z;
-                withFlat(in, flat4)(l, in, z);
+                withTriangle(&in, 1, ready4)(l, in, z);
                 backend.shadeQuad(qx, qy, coverage, in, z);
               }
               for (int i = 0; i < 3; ++i) e[i] += 2 * stepX[i];

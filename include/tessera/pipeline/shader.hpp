@@ -179,7 +179,8 @@ template <class VS, class FS> struct ShaderTableFor {
                             FragmentOutput<Float<N>>* __restrict out, uint32_t spans, int colors) {
     const FS& shader = *static_cast<const FS*>(s);
     for (; spans; spans &= spans - 1) {
-      FragmentOutput<Float<N>>& o = out[std::countr_zero(spans)];
+      const int k = std::countr_zero(spans);
+      FragmentOutput<Float<N>>& o = out[k];
       for (int t = 1; t < colors; ++t) o.colors[size_t(t)] = Vec4<Float<N>>();
       o.discarded = simd::MaskOf<Float<N>>();
       // Colour 0 unconditionally, and last: a reset that the shader's own write to it follows is dropped.
@@ -188,7 +189,7 @@ template <class VS, class FS> struct ShaderTableFor {
       } else {
         o.colors[0] = Vec4<Float<N>>();
       }
-      shader(in[std::countr_zero(spans)], o);
+      shader(in[k], o);
     }
   }
   static constexpr ShaderTable kTable{
