@@ -137,6 +137,10 @@ struct SceneOptions {
   // incomplete triangles before them.
   std::optional<IndexType> indexType;
   bool restart = false;
+  // Indexed draws: the triangles' vertex i at i * vertexSpacing of the buffer, unused vertices between.
+  // Spread wide, the vertex numbers of a draw span more than the draw's vertex cache maps directly (four
+  // times its indices), and the fast path sets its triangles up on the calling thread.
+  int vertexSpacing = 1;
   // The blend factors and ops (nothing: SrcAlpha, OneMinusSrcAlpha for colour, One,
   // OneMinusSrcAlpha for alpha, Add); enable and writeMask come from the fields above.
   std::optional<BlendTargetState> blendState;
@@ -174,11 +178,18 @@ Frame renderRandom(const SceneOptions& o, const Config& c) {
     const uint32_t restartIndex = o.indexType == IndexType::UInt8    ? 0xffu
                                   : o.indexType == IndexType::UInt16 ? 0xffffu
                                                                      : 0xffffffffu;
+    const Vertex unused{{9.0f, 9.0f, 9.0f, 1.0f}, {}};
+    std::vector<Vertex> spread;
     for (uint32_t i = 0; i < vertices.size(); ++i) {
-      indices.push_back(i);
-      if (o.restart && i % 21 == 20) indices.insert(indices.end(), {i, i - 1, restartIndex});
+      const uint32_t v = i * uint32_t(o.vertexSpacing);
+      indices.push_back(v);
+      if (o.restart && i % 21 == 20)
+        indices.insert(indices.end(), {v, v - uint32_t(o.vertexSpacing), restartIndex});
+      spread.push_back(vertices[i]);
+      if (i + 1 < vertices.size()) spread.insert(spread.end(), size_t(o.vertexSpacing - 1), unused);
     }
-    vertices.insert(vertices.begin(), kUnusedVertices, Vertex{{9.0f, 9.0f, 9.0f, 1.0f}, {}});
+    vertices = std::move(spread);
+    vertices.insert(vertices.begin(), kUnusedVertices, unused);
   }
   std::vector<std::byte> indexBytes;
   for (const uint32_t i : indices) {
@@ -332,6 +343,19 @@ TEST(FastPath, IndexedTriangleListsMatchTheReference) {
       expectAllConfigsMatch(o);
     }
   }
+}
+
+// Vertex numbers too far apart for the direct-mapped vertex cache: the
+// triangles are set up on the calling thread into a batch that the tiles
+// render each time it holds kTriangleBatch (4096) triangles or more (each
+// draw here has 4,500).
+TEST(FastPath, WidelySpreadVerticesMatchTheReference) {
+  SceneOptions o;
+  o.indexType = IndexType::UInt32;
+  o.vertexSpacing = 9;
+  o.triangles = 9000;
+  o.perspective = true;  // with clipped triangles, whose pieces go to the batch together
+  expectAllConfigsMatch(o);
 }
 
 TEST(FastPath, EveryDepthCompareMatchesTheReference) {

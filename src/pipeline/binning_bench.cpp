@@ -1,8 +1,9 @@
 // Micro-benchmarks of the tiled back end's binning.
 //
-// Binning is not reachable as a function: it is part of DrawContext::flushBatch in renderer.cpp (each
-// set-up triangle of a batch appended to the list of every 64x64 tile its bounds touch, then the tiles
-// rendered). So it is measured through the public Renderer, on the fast path, with as little around it
+// Binning is not reachable as a function: it is part of the set-up in renderer.cpp (each part of the
+// parallel front end appends each triangle it sets up to the list of every 64x64 tile its bounds touch,
+// DrawContext::binTriangle; the tiles are rendered afterwards, DrawContext::renderPending). So it is
+// measured through the public Renderer, on the fast path, with as little around it
 // as the pipeline allows: vertices that are already clip positions (a pass-through vertex shader, no
 // varyings), a depth-only target cleared to 0 with the Less test, so that every binned triangle is
 // rejected by hierarchical Z before any fragment is interpolated, and a fragment shader that writes
@@ -22,7 +23,7 @@
 namespace tessera::bench {
 namespace {
 
-constexpr int kTriangles = 16384;  // four batches of kTriangleBatch
+constexpr int kTriangles = 16384;  // one window of the parallel set-up (kSetupWindow)
 constexpr int kWidth = 1024, kHeight = 1024;
 
 class BinningFixture {

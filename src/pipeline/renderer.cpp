@@ -24,6 +24,7 @@
 #include "geometry/vertex_fetch.hpp"
 #include "output/fragment_backend.hpp"
 #include "pipeline/thread_pool.hpp"
+#include "pipeline/tile_bins.hpp"
 #include "pipeline/validate.hpp"
 #include "raster/rasterizer.hpp"
 #include "setup/triangle_cull.hpp"
@@ -81,11 +82,12 @@ struct PendingTriangle {
   uint32_t primitiveId;
 };
 
-// One part's set-up triangles, in order. Grows and is kept; elements are
-// reused rather than value-initialised again. It grows one element at a time
-// (the vector's capacity still doubles): a larger step would value-initialise,
-// and so make resident, elements that no window fills (a BinnedTriangle is
-// over 600 bytes).
+// One part's set-up triangles, in order, and their bins: the part bins each
+// triangle as it sets it up. Grows and is kept; elements are reused rather
+// than value-initialised again. It grows one element at a time (the vector's
+// capacity still doubles): a larger step would value-initialise, and so make
+// resident, elements that no window fills (a BinnedTriangle is over 600
+// bytes).
 class SetupPart {
  public:
   BinnedTriangle& next() {
@@ -95,10 +97,16 @@ class SetupPart {
   // Room for n triangles before the first is set up, so that the vector does not grow by copying (the
   // copies' old storage would stay resident); it stays untouched until used.
   void reserve(size_t n) { items_.reserve(n); }
+  // Keeps the triangle next() gave, as triangle size() - 1.
   void commit() { ++size_; }
-  void clear() { size_ = 0; }
+  void clear() {
+    size_ = 0;
+    bins.clear();
+  }
   size_t size() const { return size_; }
   const BinnedTriangle& operator[](size_t i) const { return items_[i]; }
+
+  pipeline::TileBins bins;  // of triangles 0 .. size() - 1
 
  private:
   std::vector<BinnedTriangle> items_;
@@ -111,13 +119,13 @@ struct DrawScratch {
   std::vector<float> shaded;                       // post-transform vertices, ClipVertex layout, by slot
   std::vector<uint16_t> codes;                     // per slot: outside code, clip code (geometry/clipper.hpp)
   std::vector<uint8_t> state;                      // per slot: kUnused, kNeeded, kShaded
-  std::vector<BinnedTriangle> batch;               // kTriangleBatch triangles for the tiles
-  std::vector<std::vector<uint32_t>> bins;         // per tile: indices into batch, in submission order
   std::vector<raster::BlockRasterScratch> raster;  // per worker
   std::vector<output::TileMemory> tileMemory;      // per worker
   std::vector<PendingTriangle> pending;
   std::vector<uint32_t> busyTiles;  // the tiles of a batch with triangles in their bins
+  std::vector<uint8_t> tileBusy;    // per tile: whether busyTiles has it (all 0 between batches)
   std::vector<SetupPart> parts;     // kSetupParts
+  SetupPart serial;  // the batch of the calling thread's set-up (binned, without parallel set-up)
 };
 
 namespace {
@@ -214,7 +222,8 @@ class DrawContext {
     interp_.groups = &varyingGroups_;
     if (fast && isTriangleTopology(state.topology)) {
       binned_ = true;
-      batch_.reserve(size_t(kTriangleBatch));
+      tilesX_ = (extent.width + kTileSize - 1) / kTileSize;
+      tilesY_ = (extent.height + kTileSize - 1) / kTileSize;
       if (pool && pool->threadCount() > 1) pool_ = pool;
     }
     if (fast && pool && pool->threadCount() > 1) vertexPool_ = pool;
@@ -247,7 +256,7 @@ class DrawContext {
       // The next instance overwrites the shaded vertices these read.
       if (parallelSetup_) setUpPending();
     }
-    flushBatch();
+    renderPending();
   }
 
  private:
@@ -486,8 +495,12 @@ class DrawContext {
                                    if (p.vertexCount == 3 && parallelSetup_) {
                                      deferTriangle(slot, slot[p.provoking]);
                                    } else if (p.vertexCount == 3) {
-                                     TriangleSink sink{*this, stats_, nullptr};
+                                     TriangleSink sink{*this, stats_, binned_ ? serialPart() : nullptr};
                                      drawTriangle(v, slot, interp_.primitiveId, interp_.flat, sink);
+                                     // A batch of at least kTriangleBatch (a clipped triangle's pieces stay
+                                     // in one).
+                                     if (sink.part && sink.part->size() >= size_t(kTriangleBatch))
+                                       renderPending();
                                    } else if (p.vertexCount == 2)
                                      drawLine(v);
                                    else
@@ -495,13 +508,25 @@ class DrawContext {
                                  });
   }
 
-  // Where set-up triangles go: the reference rasterizer, the batch, or (for
-  // the parallel front end) one part's list; with the counters to use.
+  // Where set-up triangles go: the reference rasterizer or a part of a batch
+  // (one of the parallel front end's, or the calling thread's); with the
+  // counters to use.
   struct TriangleSink {
     DrawContext& draw;
     PipelineStats& stats;
-    SetupPart* part;  // null: the calling thread's path
+    SetupPart* part;  // null: the reference rasterizer
   };
+
+  // The calling thread's part of the batch, which then waits for the back end.
+  SetupPart* serialPart() {
+    SetupPart& part = scratch_.serial;
+    if (pending_.empty() || pending_.back() != &part) {
+      part.clear();
+      part.bins.resize(size_t(tilesX_) * size_t(tilesY_));
+      pending_.push_back(&part);
+    }
+    return &part;
+  }
 
   // Trivial reject, clipping and setup of one triangle. Reads only shared
   // draw state and writes only `sink`, so parts of a draw can run in parallel.
@@ -560,15 +585,7 @@ class DrawContext {
     // Binned triangles are set up in place (a TriangleSetup is half a
     // kilobyte with its varyings); a slot is kept only on success.
     setup::TriangleSetup local;
-    BinnedTriangle* b = nullptr;
-    if (sink.part) {
-      b = &sink.part->next();
-    } else if (binned_) {
-      // Allocated on first use: the parallel front end sets up into its
-      // parts instead, and 4096 value-initialised triangles are 2.6 MB.
-      if (scratch_.batch.size() < size_t(kTriangleBatch)) scratch_.batch.resize(size_t(kTriangleBatch));
-      b = &scratch_.batch[batchSize_];
-    }
+    BinnedTriangle* b = sink.part ? &sink.part->next() : nullptr;
     setup::TriangleSetup& t = b ? b->setup : local;
     const setup::SetupResult result =
         snapped ? (setup::completeSetup(setup_, v, *snapped, t), setup::SetupResult::Ok)
@@ -585,12 +602,34 @@ class DrawContext {
     }
     std::copy(flat, flat + layout_.varyingCount, b->flat.begin());
     b->primitiveId = primitiveId;
-    if (sink.part) {
-      sink.part->commit();
+    sink.part->commit();
+    binTriangle(t, uint32_t(sink.part->size() - 1), sink.part->bins);
+  }
+
+  // Adds triangle `index` of a part to the bins of the tiles it may cover,
+  // skipping the tiles of its bounding box that lie outside one of its edges:
+  // binned, each would cost a walk over its blocks (half of them for a
+  // full-screen triangle).
+  void binTriangle(const setup::TriangleSetup& t, uint32_t index, pipeline::TileBins& bins) const {
+    const setup::PixelRect& r = t.bounds;
+    const int tx0 = r.x0 / kTileSize, tx1 = (r.x1 - 1) / kTileSize;
+    const int ty0 = r.y0 / kTileSize, ty1 = (r.y1 - 1) / kTileSize;
+    if (tx0 == tx1 && ty0 == ty1) {
+      bins.add(uint32_t(ty0 * tilesX_ + tx0), index);
       return;
     }
-    batch_.push_back(&scratch_.batch[batchSize_++]);
-    if (batch_.size() == size_t(kTriangleBatch)) flushBatch();
+    // Single-sampled coverage is decided at pixel centres (multisampled at
+    // sample positions, which the centres' edge test does not bound).
+    const bool centreCoverage = setup_.samples == 1;
+    for (int ty = ty0; ty <= ty1; ++ty) {
+      for (int tx = tx0; tx <= tx1; ++tx) {
+        const setup::PixelRect tileRect{std::max(r.x0, tx * kTileSize), std::max(r.y0, ty * kTileSize),
+                                        std::min(r.x1, (tx + 1) * kTileSize),
+                                        std::min(r.y1, (ty + 1) * kTileSize)};
+        if (centreCoverage && t.missesRect(tileRect)) continue;
+        bins.add(uint32_t(ty * tilesX_ + tx), index);
+      }
+    }
   }
 
   // The parallel front end: triangles wait here (their vertices are already
@@ -642,19 +681,22 @@ class DrawContext {
   }
 
   // Sets up n triangles in kSetupParts parts (in parallel where there is a
-  // pool) and appends them to the batch in order. source(i, triangle, stats)
-  // gives triangle i of the n, or false for none.
+  // pool), each binning its own as it sets them up, and makes them the batch
+  // that waits for the back end. source(i, triangle, stats) gives triangle i
+  // of the n, or false for none.
   template <class Source> void setUpTriangles(size_t n, Source&& source) {
-    // The batch may point into the parts: render it before they are reused.
-    flushBatch();
+    // The waiting batch may be in the parts: render it before they are reused.
+    renderPending();
     const uint32_t parts = kSetupParts;
     if (scratch_.parts.size() < parts) scratch_.parts.resize(parts);
     std::vector<PerThread<PipelineStats>> partStats(parts);
     const size_t per = (n + parts - 1) / parts;
     const size_t stride = size_t(layout_.floatCount);
+    const size_t tiles = size_t(tilesX_) * size_t(tilesY_);
     auto setUpPart = [&](uint32_t part, int) {
       SetupPart& out = scratch_.parts[part];
       out.clear();
+      out.bins.resize(tiles);
       out.reserve(per);  // a triangle per triangle, more only where clipping cuts one into several
       PipelineStats& stats = partStats[part].value;
       TriangleSink sink{*this, stats, &out};
@@ -688,11 +730,7 @@ class DrawContext {
     }
     for (uint32_t part = 0; part < parts; ++part) {
       stats_ += partStats[part].value;
-      const SetupPart& out = scratch_.parts[part];
-      for (size_t i = 0; i < out.size(); ++i) {
-        batch_.push_back(&out[i]);
-        if (batch_.size() == size_t(kTriangleBatch)) flushBatch();
-      }
+      if (scratch_.parts[part].size()) pending_.push_back(&scratch_.parts[part]);
     }
   }
 
@@ -772,38 +810,23 @@ class DrawContext {
     return out;
   }
 
-  // Renders the batched triangles: binned into screen tiles in submission
-  // order, then the tiles (in parallel when there is a pool), each with its
-  // worker's back end, counters and hierarchical-Z bounds.
-  void flushBatch() {
-    if (batch_.empty()) return;
-    std::vector<std::vector<uint32_t>>& bins_ = scratch_.bins;
-    const int tilesX = (extent_.width + kTileSize - 1) / kTileSize;
-    const int tilesY = (extent_.height + kTileSize - 1) / kTileSize;
-    bins_.resize(size_t(tilesX) * size_t(tilesY));
-    for (auto& bin : bins_) bin.clear();
-    // Single-sampled coverage is decided at pixel centres (multisampled at
-    // sample positions, which the centres' edge test does not bound).
-    const bool centreCoverage = setup_.samples == 1;
-    for (uint32_t i = 0; i < batch_.size(); ++i) {
-      const setup::TriangleSetup& t = batch_[i]->setup;
-      const setup::PixelRect& r = t.bounds;
-      const int tx0 = r.x0 / kTileSize, tx1 = (r.x1 - 1) / kTileSize;
-      const int ty0 = r.y0 / kTileSize, ty1 = (r.y1 - 1) / kTileSize;
-      const bool oneTile = tx0 == tx1 && ty0 == ty1;
-      for (int ty = ty0; ty <= ty1; ++ty) {
-        for (int tx = tx0; tx <= tx1; ++tx) {
-          // A large triangle's bounding box holds tiles that no edge test can
-          // cover (half of them for a full-screen triangle): binned, each
-          // would cost a walk over its blocks.
-          const setup::PixelRect tileRect{std::max(r.x0, tx * kTileSize), std::max(r.y0, ty * kTileSize),
-                                          std::min(r.x1, (tx + 1) * kTileSize),
-                                          std::min(r.y1, (ty + 1) * kTileSize)};
-          if (!oneTile && centreCoverage && t.missesRect(tileRect)) continue;
-          bins_[size_t(ty * tilesX + tx)].push_back(i);
-        }
+  // Renders the batch that waits (pending_, binned by its parts): its tiles,
+  // in parallel when there is a pool, each with its worker's back end,
+  // counters and hierarchical-Z bounds.
+  void renderPending() {
+    // The tiles with triangles, each once: only they become items (a batch of small triangles meets few).
+    const size_t tileCount = size_t(tilesX_) * size_t(tilesY_);
+    std::vector<uint32_t>& busy = scratch_.busyTiles;
+    std::vector<uint8_t>& listed = scratch_.tileBusy;
+    busy.clear();
+    if (listed.size() < tileCount) listed.resize(tileCount, 0);
+    for (const SetupPart* part : pending_) {
+      for (const uint32_t tile : part->bins.tiles()) {
+        if (!listed[tile]) listed[tile] = 1, busy.push_back(tile);
       }
     }
+    for (const uint32_t tile : busy) listed[tile] = 0;
+    if (busy.empty()) return;
     const int workers = pool_ ? pool_->threadCount() : 1;
     std::vector<PerThread<PipelineStats>> workerStats(static_cast<size_t>(workers));
     std::vector<output::FragmentBackend> backends;
@@ -816,8 +839,7 @@ class DrawContext {
     if (scratch_.raster.size() < size_t(workers)) scratch_.raster.resize(size_t(workers));
     if (scratch_.tileMemory.size() < size_t(workers)) scratch_.tileMemory.resize(size_t(workers));
     auto renderTile = [&](uint32_t tile, int worker) {
-      if (bins_[tile].empty()) return;
-      const int tx = int(tile) % tilesX, ty = int(tile) / tilesX;
+      const int tx = int(tile) % tilesX_, ty = int(tile) / tilesX_;
       const setup::PixelRect clip{tx * kTileSize, ty * kTileSize, (tx + 1) * kTileSize, (ty + 1) * kTileSize};
       PipelineStats& stats = workerStats[size_t(worker)].value;
       ++stats.tilesTouched;
@@ -825,7 +847,7 @@ class DrawContext {
       output::TileDepthBounds& bounds = hiz[size_t(worker)].value;
       const setup::PixelRect inTarget{clip.x0, clip.y0, std::min(clip.x1, extent_.width),
                                       std::min(clip.y1, extent_.height)};
-      const bool local = useTileMemory(bins_[tile], inTarget, backend, clears_ && clears_->allPending(tile));
+      const bool local = useTileMemory(tile, inTarget, backend, clears_ && clears_->allPending(tile));
       output::FragmentBackend::TileStart start;
       if (clears_) {
         if (local) {
@@ -856,35 +878,30 @@ class DrawContext {
         }
       }
       raster::InterpolationInfo info = interp_;
-      for (const uint32_t i : bins_[tile]) {
-        const BinnedTriangle& b = *batch_[i];
-        info.flat = b.flat.data();
-        info.primitiveId = b.primitiveId;
-        if (backend.samples() > 1) {
-          // Multisampling runs the reference rasterizer's per-sample coverage, tile by tile.
-          raster::rasterizeTriangle(b.setup, info, clip, backend);
-        } else {
-          raster::rasterizeTriangleBlocks(b.setup, info, clip, backend, fb_.depthStencil ? &bounds : nullptr,
-                                          laneWidth_, scratch_.raster[size_t(worker)], stats);
-        }
+      for (const SetupPart* part : pending_) {
+        part->bins.forEach(tile, [&](uint32_t i) {
+          const BinnedTriangle& b = (*part)[i];
+          info.flat = b.flat.data();
+          info.primitiveId = b.primitiveId;
+          if (backend.samples() > 1) {
+            // Multisampling runs the reference rasterizer's per-sample coverage, tile by tile.
+            raster::rasterizeTriangle(b.setup, info, clip, backend);
+          } else {
+            raster::rasterizeTriangleBlocks(b.setup, info, clip, backend,
+                                            fb_.depthStencil ? &bounds : nullptr, laneWidth_,
+                                            scratch_.raster[size_t(worker)], stats);
+          }
+        });
       }
       if (local) backend.endTileMemory();
     };
     if (pool_) {
-      // Only the tiles with triangles become items: a batch of small
-      // triangles meets few of them.
-      std::vector<uint32_t>& busy = scratch_.busyTiles;
-      busy.clear();
-      for (uint32_t tile = 0; tile < bins_.size(); ++tile) {
-        if (!bins_[tile].empty()) busy.push_back(tile);
-      }
       pool_->parallelFor(uint32_t(busy.size()), [&](uint32_t i, int worker) { renderTile(busy[i], worker); });
     } else {
-      for (uint32_t tile = 0; tile < bins_.size(); ++tile) renderTile(tile, 0);
+      for (const uint32_t tile : busy) renderTile(tile, 0);
     }
     for (const PerThread<PipelineStats>& s : workerStats) stats_ += s.value;
-    batchSize_ = 0;
-    batch_.clear();
+    pending_.clear();
   }
 
   // Whether the tile `r` (in the target) renders in tile memory: where the
@@ -895,19 +912,22 @@ class DrawContext {
   // tile that waits for its clears needs no load: in tile memory it is filled
   // in cache and written once, where in place it is cleared (a pass over all
   // its words) and its spans then read and write the targets again.
-  bool useTileMemory(const std::vector<uint32_t>& bin, const setup::PixelRect& r,
-                     const output::FragmentBackend& backend, bool clearsPending) const {
+  bool useTileMemory(uint32_t tile, const setup::PixelRect& r, const output::FragmentBackend& backend,
+                     bool clearsPending) const {
     if (tileMemory_ == TileMemoryMode::Never || !backend.tileMemoryAllowed(r.x0, r.y0, r.x1, r.y1))
       return false;
     if (tileMemory_ == TileMemoryMode::Always || clearsPending) return true;
     const int64_t enough = 2 * int64_t(r.x1 - r.x0) * int64_t(r.y1 - r.y0);
     int64_t covered = 0;
-    for (const uint32_t i : bin) {
-      const setup::PixelRect& b = batch_[i]->setup.bounds;
-      const int64_t w = std::min(b.x1, r.x1) - std::max(b.x0, r.x0),
-                    h = std::min(b.y1, r.y1) - std::max(b.y0, r.y0);
-      if (w > 0 && h > 0) covered += w * h;
-      if (covered >= enough) return true;
+    for (const SetupPart* part : pending_) {
+      const bool twice = part->bins.anyOf(tile, [&](uint32_t i) {
+        const setup::PixelRect& b = (*part)[i].setup.bounds;
+        const int64_t w = std::min(b.x1, r.x1) - std::max(b.x0, r.x0),
+                      h = std::min(b.y1, r.y1) - std::max(b.y0, r.y0);
+        if (w > 0 && h > 0) covered += w * h;
+        return covered >= enough;
+      });
+      if (twice) return true;
     }
     return false;
   }
@@ -976,12 +996,12 @@ class DrawContext {
   pipeline::ThreadPool* vertexPool_ = nullptr;  // set when vertices are shaded in parallel
   bool shadeAhead_ = false;                     // vertices shaded 8 lanes wide before assembly (fast path)
 
-  const TileClears* clears_ = nullptr;        // null: every pending clear was applied before the draw
-  bool binned_ = false;                       // triangles go to the tiled back end (the fast path)
-  pipeline::ThreadPool* pool_ = nullptr;      // set when the tiles render in parallel
-  size_t batchSize_ = 0;                      // triangles set up in scratch_.batch
-  std::vector<const BinnedTriangle*> batch_;  // what the next flush renders, in submission order
-  bool parallelSetup_ = false;                // triangles go through setUpPending
+  const TileClears* clears_ = nullptr;     // null: every pending clear was applied before the draw
+  bool binned_ = false;                    // triangles go to the tiled back end (the fast path)
+  pipeline::ThreadPool* pool_ = nullptr;   // set when the tiles render in parallel
+  int tilesX_ = 0, tilesY_ = 0;            // screen tiles, kTileSize square (binned draws)
+  std::vector<const SetupPart*> pending_;  // the batch the back end renders next, in submission order
+  bool parallelSetup_ = false;             // triangles go through setUpPending
 };
 
 }  // namespace

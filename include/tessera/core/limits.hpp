@@ -28,8 +28,9 @@ constexpr float kGuardBandPixels = 16384.0f;
 // Screen tiles of the threaded back end: each worker renders whole tiles, so
 // no two threads touch the same pixel. Even, so 2x2 quads never straddle tiles.
 constexpr int kTileSize = 64;
-// Triangles set up before the threaded back end renders them (bounds the
-// memory of a draw's binned triangles to a few MiB).
+// Triangles the calling thread sets up before the tiles render them, where a
+// draw's set-up does not run in parallel (bounds the memory of its binned
+// triangles to a few MiB; the parallel set-up renders a window at a time).
 constexpr int kTriangleBatch = 4096;
 
 }  // namespace tessera
