@@ -26,7 +26,8 @@ class VertexFetcher {
              VertexInput<VertexLanes>& out) const;
 
   // fetch for N vertices at once, lane i = vertices[i]; lanes from `count` on
-  // repeat the last vertex (their results are not used).
+  // repeat the last vertex (their results are not used). The same bits as
+  // fetch, lane by lane.
   template <int N>
   void fetchLanes(const uint32_t* vertices, int count, uint32_t instanceIndex, uint32_t firstInstance,
                   VertexInput<Float<N>>& out) const {
@@ -34,30 +35,32 @@ class VertexFetcher {
     for (int k = 0; k < attributeCount_; ++k) {
       const Attribute& a = attributes_[k];
       Vec4<Float<N>>& dst = out.attributes[a.location];
-      // Float1..Float4, the common case, as decodeAttribute reads them (the
-      // same bits) without its per-component switch.
-      const int floats = a.format <= VertexFormat::Float4 ? int(a.format) - int(VertexFormat::Float1) + 1 : 0;
-      for (int i = 0; i < N; ++i) {
-        const uint32_t vertex = vertices[i < count ? i : count - 1];
-        const uint64_t element = a.rate == VertexRate::PerVertex
-                                     ? vertex
-                                     : uint64_t(firstInstance) + (instanceIndex - firstInstance) / a.divisor;
-        const std::byte* p = a.base + element * a.stride + a.offset;
-        Vec4f v(0.0f, 0.0f, 0.0f, 1.0f);
-        if (floats) {
-          float c[4] = {0.0f, 0.0f, 0.0f, 1.0f};
-          std::memcpy(c, p, sizeof(float) * size_t(floats));
-          v = {c[0], c[1], c[2], c[3]};
-        } else {
-          v = decodeAttribute(a.format, p);
+      if (a.rate != VertexRate::PerVertex) {
+        // One element for every lane.
+        const uint64_t element = uint64_t(firstInstance) + (instanceIndex - firstInstance) / a.divisor;
+        const Vec4f v = decodeAttribute(a.format, a.base + element * a.stride + a.offset);
+        dst = Vec4<Float<N>>(v.x, v.y, v.z, v.w);
+        continue;
+      }
+      // Float1..Float4, the common case, as decodeAttribute reads them (the same bits) with the
+      // component count known to the compiler; the lanes are written to memory and loaded as vectors.
+      switch (a.format) {
+        case VertexFormat::Float1: fetchFloats<1>(a, vertices, count, dst); break;
+        case VertexFormat::Float2: fetchFloats<2>(a, vertices, count, dst); break;
+        case VertexFormat::Float3: fetchFloats<3>(a, vertices, count, dst); break;
+        case VertexFormat::Float4: fetchFloats<4>(a, vertices, count, dst); break;
+        default: {
+          alignas(64) float c[4][N];
+          for (int i = 0; i < N; ++i) {
+            const Vec4f v = decodeAttribute(
+                a.format, a.base + uint64_t(vertexAt(vertices, count, i)) * a.stride + a.offset);
+            c[0][i] = v.x, c[1][i] = v.y, c[2][i] = v.z, c[3][i] = v.w;
+          }
+          dst = {Float<N>::load(c[0]), Float<N>::load(c[1]), Float<N>::load(c[2]), Float<N>::load(c[3])};
         }
-        dst.x.set(i, v.x);
-        dst.y.set(i, v.y);
-        dst.z.set(i, v.z);
-        dst.w.set(i, v.w);
       }
     }
-    for (int i = 0; i < N; ++i) out.vertexIndex.v[i] = int32_t(vertices[i < count ? i : count - 1]);
+    for (int i = 0; i < N; ++i) out.vertexIndex.v[i] = int32_t(vertexAt(vertices, count, i));
     out.instanceIndex = Int<N>(int32_t(instanceIndex));
   }
 
@@ -71,6 +74,23 @@ class VertexFetcher {
     uint32_t divisor;
     const std::byte* base;
   };
+  static uint32_t vertexAt(const uint32_t* vertices, int count, int lane) {
+    return vertices[lane < count ? lane : count - 1];
+  }
+  // A per-vertex attribute of C floats into dst, the missing components (0, 0, 0, 1).
+  template <int C, int N>
+  static void fetchFloats(const Attribute& a, const uint32_t* vertices, int count, Vec4<Float<N>>& dst) {
+    alignas(64) float c[C][N];
+    for (int i = 0; i < N; ++i) {
+      const std::byte* p = a.base + uint64_t(vertexAt(vertices, count, i)) * a.stride + a.offset;
+      for (int j = 0; j < C; ++j) std::memcpy(&c[j][i], p + sizeof(float) * size_t(j), sizeof(float));
+    }
+    dst.x = Float<N>::load(c[0]);
+    if constexpr (C > 1) dst.y = Float<N>::load(c[1]);
+    if constexpr (C > 2) dst.z = Float<N>::load(c[2]);
+    if constexpr (C > 3) dst.w = Float<N>::load(c[3]);
+  }
+
   std::array<Attribute, kMaxVertexAttributes> attributes_{};
   int attributeCount_ = 0;
 };

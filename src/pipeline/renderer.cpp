@@ -29,6 +29,7 @@
 #include "raster/rasterizer.hpp"
 #include "setup/triangle_cull.hpp"
 #include "setup/triangle_setup.hpp"
+#include "simd/transpose.hpp"
 
 namespace tessera {
 
@@ -405,17 +406,23 @@ class DrawContext {
     fetcher_.fetchLanes<8>(vertices, count, instance_, args_.firstInstance, in);
     VertexOutput<Float<8>> o;
     shaders_.table->vertex8(shaders_.vertexShader, in, o);
+    // The outputs the layout keeps, in its order (a row of 8 lanes each), to each lane's slot: eight rows
+    // at a time transposed, the rest a float at a time.
+    const Float<8>* rows[geometry::kMaxVertexFloats];
+    int n = 0;
+    for (const Float<8>* p : {&o.position.x, &o.position.y, &o.position.z, &o.position.w}) rows[n++] = p;
+    for (int k = 0; k < layout_.varyingCount; ++k) rows[n++] = &o.varyings[size_t(k)];
+    for (int k = 0; k < layout_.clipDistanceCount; ++k) rows[n++] = &o.clipDistances[size_t(k)];
+    if (layout_.pointSize) rows[n++] = &o.pointSize;
+    float* records[8];
+    for (int i = 0; i < count; ++i) records[i] = scratch_.shaded.data() + size_t(slots[i]) * size_t(n);
+    int r = 0;
+    for (; r + 8 <= n; r += 8) {
+      simd::storeLanesAsRecords(rows + r, records, count);
+      for (int i = 0; i < count; ++i) records[i] += 8;
+    }
     for (int i = 0; i < count; ++i) {
-      float* out = scratch_.shaded.data() + size_t(slots[i]) * size_t(layout_.floatCount);
-      out[0] = o.position.x[i];
-      out[1] = o.position.y[i];
-      out[2] = o.position.z[i];
-      out[3] = o.position.w[i];
-      for (int k = 0; k < layout_.varyingCount; ++k)
-        out[layout_.varyingOffset() + k] = o.varyings[size_t(k)][i];
-      for (int k = 0; k < layout_.clipDistanceCount; ++k)
-        out[layout_.clipDistanceOffset() + k] = o.clipDistances[size_t(k)][i];
-      if (layout_.pointSize) out[layout_.pointSizeOffset()] = o.pointSize[i];
+      for (int k = r; k < n; ++k) records[i][k - r] = (*rows[k])[i];
     }
     storeCodes(o, slots, count);
   }
