@@ -67,7 +67,7 @@ setup::PixelRect drawRect(const PipelineState& s, const Viewport& vp, int width,
 struct BinnedTriangle {
   setup::TriangleSetup setup;
   uint32_t primitiveId;
-  std::array<float, kMaxVaryings> flat;  // the first varyingCount are set
+  std::array<float, kMaxVaryings> flat;  // the flat varyings' values are set (interpolation reads no other)
 };
 
 bool isTriangleTopology(Topology t) {
@@ -81,6 +81,7 @@ struct PendingTriangle {
   uint32_t slot[3];
   uint32_t provoking;  // slot of the provoking vertex
   uint32_t primitiveId;
+  bool leftToDrawTriangle;  // the frustum rejects it or it needs clipping (set by readCodes)
 };
 
 // One part's set-up triangles, in order, and their bins: the part bins each
@@ -150,6 +151,25 @@ constexpr size_t kSetupWindow = 16384;
 constexpr uint32_t kSetupParts = 16;     // in this many parts (any thread count gives the same result)
 constexpr uint32_t kVertexChunk = 2048;  // vertices per parallel vertex-shading task
 constexpr uint32_t kIndexChunk = 65536;  // indices per parallel marking task
+
+// Draw position -> vertex slot of an indexed draw's direct-mapped vertex cache,
+// for one index type: the loops that read millions of indices resolve the type
+// once, where vertexAt reads it per index. A copy, not the draw's members: a
+// byte store may alias anything, and after each one a member would be loaded
+// again through `this`.
+template <class Index> struct IndexSlots {
+  const std::byte* indices;  // at draw position 0
+  int64_t offset;            // baseVertex - the draw's least vertex number
+  uint32_t operator()(uint32_t pos) const {
+    Index v;
+    std::memcpy(&v, indices + uint64_t(pos) * sizeof(Index), sizeof(Index));
+    return uint32_t(int64_t(v) + offset);
+  }
+};
+// The same for a draw without indices: a position is its slot.
+struct SequentialSlots {
+  uint32_t operator()(uint32_t pos) const { return pos; }
+};
 
 // Everything one draw needs, set up once.
 // The pending fast clears a draw applies tile by tile, just before it renders
@@ -306,6 +326,20 @@ class DrawContext {
     return {vertex, direct_ ? size_t(vertex - extent_.minVertex) : 0};
   }
 
+  // fn(slotOf) with slotOf(pos) the slot of draw position pos, the index type resolved once (a direct-
+  // mapped cache only).
+  template <class Fn> void withSlots(Fn&& fn) const {
+    if (!args_.indexed) return fn(SequentialSlots{});
+    const std::byte* base = inputs_.indexBuffer->bytes().data() + inputs_.indexOffset;
+    const uint64_t first = args_.first;
+    const int64_t offset = args_.baseVertex - int64_t(extent_.minVertex);
+    switch (inputs_.indexType) {
+      case IndexType::UInt8: return fn(IndexSlots<uint8_t>{base + first, offset});
+      case IndexType::UInt16: return fn(IndexSlots<uint16_t>{base + first * 2, offset});
+      case IndexType::UInt32: return fn(IndexSlots<uint32_t>{base + first * 4, offset});
+    }
+  }
+
   void markSegment(uint32_t begin, uint32_t count) {
     if (state_.topology == Topology::TriangleList) {
       // Every position of the segment up to the last whole triangle is a
@@ -328,32 +362,16 @@ class DrawContext {
       std::fill(state + begin, state + begin + count, uint8_t(kNeeded));
       return;
     }
-    const std::byte* base = inputs_.indexBuffer->bytes().data() + inputs_.indexOffset;
-    const uint64_t first = uint64_t(args_.first) + begin;
     // In chunks spread over the threads: a million-triangle draw has 3 M
     // indices. Chunks mark shared vertices alike, as relaxed atomic stores of
     // the same value (plain byte stores on x86-64).
-    // The loop reads copies captured here, not members: a byte store may alias anything, so every value
-    // it reads is loaded again after each store, and a member costs a chain of loads through `this`.
-    const int64_t baseVertex = args_.baseVertex;
-    const uint32_t minVertex = extent_.minVertex;
-    auto mark = [base, first, baseVertex, minVertex, state](auto index, uint32_t from, uint32_t to) {
-      using Index = decltype(index);
-      const std::byte* const indices = base + first * sizeof(Index);
-      for (uint32_t i = from; i < to; ++i) {
-        Index v;
-        std::memcpy(&v, indices + uint64_t(i) * sizeof(Index), sizeof(Index));
-        const uint32_t vertex = uint32_t(int64_t(v) + baseVertex);
-        std::atomic_ref<uint8_t>(state[vertex - minVertex]).store(kNeeded, std::memory_order_relaxed);
-      }
-    };
     auto markChunk = [&](uint32_t chunk, int) {
-      const uint32_t from = chunk * kIndexChunk, to = std::min(count, from + kIndexChunk);
-      switch (inputs_.indexType) {
-        case IndexType::UInt8: mark(uint8_t{}, from, to); break;
-        case IndexType::UInt16: mark(uint16_t{}, from, to); break;
-        case IndexType::UInt32: mark(uint32_t{}, from, to); break;
-      }
+      const uint32_t from = begin + chunk * kIndexChunk,
+                     to = begin + std::min(count, chunk * kIndexChunk + kIndexChunk);
+      withSlots([from, to, state](auto slotOf) {
+        for (uint32_t pos = from; pos < to; ++pos)
+          std::atomic_ref<uint8_t>(state[slotOf(pos)]).store(kNeeded, std::memory_order_relaxed);
+      });
     };
     const uint32_t chunks = (count + kIndexChunk - 1) / kIndexChunk;
     if (vertexPool_) {
@@ -607,7 +625,8 @@ class DrawContext {
       raster::rasterizeTriangle(t, interp_, rect_, backend_);
       return;
     }
-    std::copy(flat, flat + layout_.varyingCount, b->flat.begin());
+    for (int j = 0; j < varyingGroups_.flatCount; ++j)
+      b->flat[varyingGroups_.flat[j]] = flat[varyingGroups_.flat[j]];
     b->primitiveId = primitiveId;
     sink.part->commit();
     binTriangle(t, uint32_t(sink.part->size() - 1), sink.part->bins);
@@ -645,16 +664,17 @@ class DrawContext {
   void deferTriangle(const size_t slot[3], size_t provoking) {
     scratch_.pending.push_back({{uint32_t(slot[0]), uint32_t(slot[1]), uint32_t(slot[2])},
                                 uint32_t(provoking),
-                                interp_.primitiveId});
+                                interp_.primitiveId,
+                                false});
     if (scratch_.pending.size() == kSetupWindow) setUpPending();
   }
 
   void setUpPending() {
     std::vector<PendingTriangle>& pending = scratch_.pending;
     if (pending.empty()) return;
-    setUpTriangles(pending.size(), [&](size_t i, PendingTriangle& p, PipelineStats&) {
+    setUpTriangles(pending.size(), [&](size_t i, PendingTriangle& p, PipelineStats& stats) {
       p = pending[i];
-      return true;
+      return readCodes(p, stats);
     });
     pending.clear();
   }
@@ -667,24 +687,41 @@ class DrawContext {
     setUpPending();  // earlier segments' triangles go first
     const uint32_t triangles = count / 3;
     const int provoking = provoking_ == ProvokingVertex::First ? 0 : 2;
-    for (uint32_t t0 = 0; t0 < triangles; t0 += uint32_t(kSetupWindow)) {
-      const uint32_t n = std::min(uint32_t(kSetupWindow), triangles - t0);
-      const uint32_t firstId = primitiveId_;
-      primitiveId_ += n;
-      setUpTriangles(n, [&](size_t i, PendingTriangle& p, PipelineStats& stats) {
-        const uint32_t pos = begin + 3 * (t0 + uint32_t(i));
-        for (int k = 0; k < 3; ++k) p.slot[k] = uint32_t(vertexAt(pos + uint32_t(k)).second);
-        p.provoking = p.slot[provoking];
-        p.primitiveId = firstId + uint32_t(i);
-        ++stats.primitivesAssembled;
-        stats.verticesReferenced += 3;
-        if (!finitePositions(p.slot, 3)) {
-          ++stats.primitivesInvalid;
-          return false;
-        }
-        return true;
-      });
+    withSlots([&](auto slotOf) {
+      for (uint32_t t0 = 0; t0 < triangles; t0 += uint32_t(kSetupWindow)) {
+        const uint32_t n = std::min(uint32_t(kSetupWindow), triangles - t0);
+        const uint32_t firstId = primitiveId_;
+        primitiveId_ += n;
+        setUpTriangles(n, [&](size_t i, PendingTriangle& p, PipelineStats& stats) {
+          const uint32_t pos = begin + 3 * (t0 + uint32_t(i));
+          for (int k = 0; k < 3; ++k) p.slot[k] = slotOf(pos + uint32_t(k));
+          p.provoking = p.slot[provoking];
+          p.primitiveId = firstId + uint32_t(i);
+          return readCodes(p, stats);
+        });
+        stats_.primitivesAssembled += n;
+        stats_.verticesReferenced += 3 * uint64_t(n);
+      }
+    });
+  }
+
+  // The clip codes of the triangle's three slots, read once for assembly and
+  // the front of setup: false (counted invalid) where a position is not
+  // finite; else with the planes that reject the triangle (all three vertices
+  // outside) and those it crosses (drawTriangle's tests) in p.
+  bool readCodes(PendingTriangle& p, PipelineStats& stats) const {
+    const uint16_t* c = scratch_.codes.data();
+    uint32_t outsideAll = ~0u, outsideAny = 0, clip = 0;
+    for (int k = 0; k < 3; ++k) {
+      const uint16_t* codes = c + size_t(p.slot[k]) * 2;
+      outsideAll &= codes[0], outsideAny |= codes[0], clip |= codes[1];
     }
+    if (outsideAny & kNotFinite) {
+      ++stats.primitivesInvalid;
+      return false;
+    }
+    p.leftToDrawTriangle = (outsideAll & kPlaneBits) != 0 || clip != 0;
+    return true;
   }
 
   // Sets up n triangles in kSetupParts parts (in parallel where there is a
@@ -758,7 +795,7 @@ class DrawContext {
     uint32_t eligible = 0;
     for (int g = 0; g < count; ++g) {
       const uint32_t* slot = group[g].slot;
-      if (rejectedByFrustum(slot) || planesToClip(slot)) continue;
+      if (group[g].leftToDrawTriangle) continue;
       const float* v[3];
       for (int k = 0; k < 3; ++k) v[k] = position[k][g] = scratch_.shaded.data() + size_t(slot[k]) * stride;
       if (positiveW(v)) eligible |= 1u << g;

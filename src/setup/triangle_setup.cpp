@@ -68,9 +68,10 @@ void completeSetup(const TriangleSetupContext& ctx, const float* const v[3], con
     t.y[i] = y[o];
     t.z[i] = s.z[o];
     t.invW[i] = s.invW[o];
-    const float* src = v[o] + 4;
-    for (int k = 0; k < ctx.varyingCount; ++k) t.varyings[size_t(k)][i] = src[k];
   }
+  // A varying's three values at a time (a loop per vertex over the varyings wrote one float per pass).
+  const float* const src[3] = {v[order[0]] + 4, v[order[1]] + 4, v[order[2]] + 4};
+  for (int k = 0; k < ctx.varyingCount; ++k) t.varyings[size_t(k)] = {src[0][k], src[1][k], src[2][k]};
   t.area2 = counterClockwise ? -area2 : area2;
   t.invArea = 1.0f / float(t.area2);
   for (int i = 0; i < 3; ++i) {
