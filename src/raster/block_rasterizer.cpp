@@ -292,17 +292,50 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
     return edgeAtOrigin[i] + int64_t(px - r.x0) * stepX[i] + int64_t(py - r.y0) * stepY[i];
   };
 
-  // The level above the blocks: r lies outside an edge (nothing to do), or
-  // inside some edges, which then need no test in any block.
-  bool edgeInside[3];
+  // Edge values of pixels 0..7 of a block row relative to its first pixel.
+  EdgeRow rowSteps[3];
+  const Int64x4 bit0 = laneBit<4>(0), bit1 = laneBit<4>(1);  // pixel k = 0..3: its bits 0 and 1
   for (int i = 0; i < 3; ++i) {
+    const Int64x4 s = Int64x4{} + stepX[i];
+    rowSteps[i].left = (s & bit0) + ((s + s) & bit1);
+    rowSteps[i].right = rowSteps[i].left + (s * 4);
+  }
+
+  // The covered pixels of columns x0..x1 - 1 and rows y0..y1 - 1 of the block
+  // at (bx, by), bit (y - by) * 8 + (x - bx): a block row's 8 pixels at once,
+  // the same exact int64 values compared lane-wise.
+  auto coveredPixels = [&](int bx, int by, int x0, int x1, int y0, int y1) {
+    const uint64_t rowMask = ((1ull << (x1 - x0)) - 1) << (x0 - bx);
+    EdgeRow rowStart[3];
+    for (int i = 0; i < 3; ++i) rowStart[i] = rowSteps[i], rowStart[i] += edgeAt(i, bx, y0);
+    uint64_t mask = 0;
+    for (int y = y0; y < y1; ++y) {
+      mask |= (rowCoverage(rowStart, coverBound) & rowMask) << ((y - by) * kBlockSize);
+      for (int i = 0; i < 3; ++i) rowStart[i] += stepY[i];
+    }
+    return mask;
+  };
+
+  // Where r lies in one block (most triangles of a dense mesh), its pixels
+  // are tested at once, and a triangle that covers none of them (a fifth of
+  // W4's) costs nothing more.
+  const bool singleBlock = (r.x0 & ~(kBlockSize - 1)) == ((r.x1 - 1) & ~(kBlockSize - 1)) &&
+                           (r.y0 & ~(kBlockSize - 1)) == ((r.y1 - 1) & ~(kBlockSize - 1));
+  uint64_t singleMask = 0;
+  if (singleBlock) {
+    singleMask = coveredPixels(r.x0 & ~(kBlockSize - 1), r.y0 & ~(kBlockSize - 1), r.x0, r.x1, r.y0, r.y1);
+    if (!singleMask) return;
+  }
+  // The level above the blocks (for r of more than one block): r lies outside
+  // an edge (nothing to do), or inside some edges, which then need no test in
+  // any block.
+  bool edgeInside[3] = {false, false, false};
+  for (int i = 0; i < 3 && !singleBlock; ++i) {
     const setup::TriangleSetup::EdgeRange e = t.edgeRange(i, r);
     if (e.hi < minInside[i]) return;
     edgeInside[i] = e.lo >= minInside[i];
   }
   const bool inside = edgeInside[0] && edgeInside[1] && edgeInside[2];
-  const bool singleBlock = (r.x0 & ~(kBlockSize - 1)) == ((r.x1 - 1) & ~(kBlockSize - 1)) &&
-                           (r.y0 & ~(kBlockSize - 1)) == ((r.y1 - 1) & ~(kBlockSize - 1));
 
   const bool useHiZ = hiz && backend.hierarchicalZ();
   DepthRange range{};
@@ -326,15 +359,6 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
       backend.rejectFragments(uint32_t((r.x1 - r.x0) * (r.y1 - r.y0)));
       return;
     }
-  }
-
-  // Edge values of pixels 0..7 of a block row relative to its first pixel.
-  EdgeRow rowSteps[3];
-  const Int64x4 bit0 = laneBit<4>(0), bit1 = laneBit<4>(1);  // pixel k = 0..3: its bits 0 and 1
-  for (int i = 0; i < 3; ++i) {
-    const Int64x4 s = Int64x4{} + stepX[i];
-    rowSteps[i].left = (s & bit0) + ((s + s) & bit1);
-    rowSteps[i].right = rowSteps[i].left + (s * 4);
   }
 
   if (tileRejected) {
@@ -390,9 +414,7 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
       // The block's pixels inside r.
       const int x0 = std::max(bx, r.x0), x1 = std::min(bx + kBlockSize, r.x1);
       const int y0 = std::max(by, r.y0), y1 = std::min(by + kBlockSize, r.y1);
-      // Where r lies in one block, the block's pixels are r's, whose edge
-      // ranges were judged above: r is inside every edge or crosses one.
-      bool outside = false, blockInside = singleBlock ? inside : true;
+      bool outside = false, blockInside = !singleBlock;
       for (int i = 0; i < 3 && !outside && !singleBlock; ++i) {
         if (edgeInside[i]) continue;
         const setup::TriangleSetup::EdgeRange e = t.edgeRange(i, {x0, y0, x1, y1});
@@ -403,20 +425,15 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
 
       // Coverage of the block, bit (y - by) * 8 + (x - bx).
       uint64_t mask = 0;
-      if (blockInside && x1 - x0 == kBlockSize && y1 - y0 == kBlockSize) {
+      if (singleBlock) {
+        mask = singleMask;
+      } else if (blockInside && x1 - x0 == kBlockSize && y1 - y0 == kBlockSize) {
         mask = ~uint64_t(0);
       } else if (blockInside) {
         const uint64_t row = ((1ull << (x1 - x0)) - 1) << (x0 - bx);
         for (int y = y0; y < y1; ++y) mask |= row << ((y - by) * kBlockSize);
       } else {
-        // A block row's 8 pixels at once: the same exact int64 values, compared lane-wise.
-        const uint64_t rowMask = ((1ull << (x1 - x0)) - 1) << (x0 - bx);
-        EdgeRow rowStart[3];
-        for (int i = 0; i < 3; ++i) rowStart[i] = rowSteps[i], rowStart[i] += edgeAt(i, bx, y0);
-        for (int y = y0; y < y1; ++y) {
-          mask |= (rowCoverage(rowStart, coverBound) & rowMask) << ((y - by) * kBlockSize);
-          for (int i = 0; i < 3; ++i) rowStart[i] += stepY[i];
-        }
+        mask = coveredPixels(bx, by, x0, x1, y0, y1);
       }
       if (!mask) continue;
       ++stats.blocksRasterized;
