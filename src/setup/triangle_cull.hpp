@@ -1,7 +1,8 @@
 // The front of triangle setup, lane-generic: the viewport transform, snapping
 // to fixed point, the signed area, face culling and the bounding box of the
-// pixel centres (or samples) a triangle may cover. It decides, before any
-// other setup work, whether a triangle is drawn at all.
+// pixel centres (or samples) a triangle may cover, and, where those are at
+// most 2x2 single-sampled centres, whether it covers one. It decides, before
+// any other setup work, whether a triangle is drawn at all.
 //
 // setupTriangle runs it on one triangle (N = 1). The fast path's front end
 // runs it on 16 triangles at once to drop the culled ones (three in four of a
@@ -31,6 +32,57 @@ template <int N> struct SnappedTriangles {
   simd::Int<N> x0, y0, x1, y1;  // TriangleSetup::bounds
   simd::Int<N> result;          // a SetupResult
 };
+
+// Lanes whose bounds hold at most 2x2 pixel centres, none of which the
+// triangle covers (a dense mesh has many: slivers between the centres). The
+// rasterizer's test exactly: edge i from vertex a to b of the triangle ordered
+// to a positive area, covered where E_i > 0, or E_i = 0 on a top or left edge
+// (completeSetup, TriangleSetup::covers). E_i, a difference of products of
+// 25-bit differences, is exact in double, and so are its steps of 256 times a
+// difference from one centre to the next.
+template <int N> simd::Mask<N> missesItsFewPixels(const SnappedTriangles<N>& s, simd::Mask<N> candidates) {
+  using F = Float<N>;
+  using I = simd::Int<N>;
+  using M = simd::Mask<N>;
+  using D = simd::detail::VectorOf<double, N>;
+  const I w = s.x1 - s.x0, h = s.y1 - s.y0;
+  const M few = candidates & (w < I(3)) & (h < I(3));
+  if (simd::none(few)) return M(false);
+  auto toDouble = [](I v) { return __builtin_convertvector(v.v, D); };
+  // The sign of an integer-valued double below 2^52, as a float: rounding keeps a sign and a nonzero
+  // integer stays nonzero, and float compares stay in vectors (GCC did double ones lane by lane).
+  auto sign = [](D d) { return F::fromVector(__builtin_convertvector(d, typename F::Vec)); };
+  // Vertices 1 and 2 swapped where the given order has a negative area (completeSetup's order).
+  const I x[3] = {s.x[0], simd::select(s.counterClockwise, s.x[2], s.x[1]),
+                  simd::select(s.counterClockwise, s.x[1], s.x[2])};
+  const I y[3] = {s.y[0], simd::select(s.counterClockwise, s.y[2], s.y[1]),
+                  simd::select(s.counterClockwise, s.y[1], s.y[2])};
+  const I px = (s.x0 << kSubpixelBits) + I(kSubpixelOne / 2),
+          py = (s.y0 << kSubpixelBits) + I(kSubpixelOne / 2);
+  // Per edge: E at the first centre, its steps to the next centre right and down, and whether a zero covers.
+  D e[3], stepX[3], stepY[3];
+  M topLeft[3];
+  for (int i = 0; i < 3; ++i) {
+    const int a = i == 2 ? 0 : i + 1, b = i == 0 ? 2 : (i == 1 ? 0 : 1);
+    const I dx = x[b] - x[a], dy = y[b] - y[a];
+    e[i] = toDouble(dx) * toDouble(py - y[a]) - toDouble(dy) * toDouble(px - x[a]);
+    stepX[i] = toDouble(I(0) - dy) * double(kSubpixelOne);
+    stepY[i] = toDouble(dx) * double(kSubpixelOne);
+    topLeft[i] = (dy < I(0)) | ((dy == I(0)) & (dx > I(0)));
+  }
+  M anyCovered(false);
+  for (int cy = 0; cy < 2; ++cy) {
+    for (int cx = 0; cx < 2; ++cx) {
+      M covered = (I(cx) < w) & (I(cy) < h);
+      for (int i = 0; i < 3; ++i) {
+        const F ei = sign(e[i] + double(cx) * stepX[i] + double(cy) * stepY[i]);
+        covered = covered & ((ei > F(0.0f)) | ((ei == F(0.0f)) & topLeft[i]));
+      }
+      anyCovered = anyCovered | covered;
+    }
+  }
+  return few & !anyCovered;
+}
 
 // Inside the guard band (as every triangle that reaches setup is), window
 // coordinates times 2^kSubpixelBits stay below 2^24 in magnitude: exact in
@@ -84,7 +136,9 @@ template <int N>
   }
   s.x0 = simd::max(s.x0, I(ctx.scissor.x0)), s.y0 = simd::max(s.y0, I(ctx.scissor.y0));
   s.x1 = simd::min(s.x1, I(ctx.scissor.x1)), s.y1 = simd::min(s.y1, I(ctx.scissor.y1));
-  const M empty = !((s.x0 < s.x1) & (s.y0 < s.y1));
+  M empty = !((s.x0 < s.x1) & (s.y0 < s.y1));
+  // Only triangles nothing else culls are tested: a group of back faces costs nothing more.
+  if (ctx.samples == 1) empty = empty | missesItsFewPixels(s, !(zeroArea | culledFace | empty));
 
   const I face(int32_t(SetupResult::CulledFace)), area(int32_t(SetupResult::CulledArea));
   s.result = simd::select(zeroArea, area, simd::select(culledFace, face, simd::select(empty, area, I(0))));

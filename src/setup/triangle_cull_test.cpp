@@ -123,5 +123,67 @@ TEST(TriangleCull, BoundsHoldAPixelCentreExactlyWhenTheBoxReachesIt) {
   }
 }
 
+// A triangle whose bounds hold at most 2x2 pixel centres is culled exactly
+// when it covers none of them by the rasterizer's test (TriangleSetup::covers,
+// on the triangle completeSetup would give); larger bounds are kept.
+TEST(TriangleCull, SmallBoundsAreCulledExactlyWhenTheTriangleCoversNoneOfTheirCentres) {
+  std::mt19937 rng(20261225);
+  TriangleSetupContext ctx;
+  ctx.viewport = ViewportTransform(Viewport{0, 0, 36, 28, 0, 1}, Convention::OpenGL, 30);
+  ctx.scissor = PixelRect{0, 0, 36, 30};
+  // Vertices within a pixel or two of a point near a centre, on the 1/256 grid, some on the centres.
+  std::uniform_int_distribution<int> pixel(2, 30), offset(-384, 384), snap(0, 3);
+  int culledSmall = 0, keptSmall = 0, large = 0;
+  for (int n = 0; n < 20000; ++n) {
+    ClipTriangles<1> c;
+    float v[3][4];
+    const int cx = pixel(rng), cy = pixel(rng);
+    for (int i = 0; i < 3; ++i) {
+      int ox = offset(rng), oy = offset(rng);
+      if (snap(rng) == 0) ox = ox / 256 * 256, oy = oy / 256 * 256;  // exactly on a centre's row or column
+      const float px = float(cx) + 0.5f + float(ox) / 256.0f, py = float(cy) + 0.5f + float(oy) / 256.0f;
+      v[i][0] = (px - ctx.viewport.centerX) / ctx.viewport.halfWidth;
+      v[i][1] = (ctx.viewport.centerY - py) / ctx.viewport.halfHeight;
+      v[i][2] = 0.0f, v[i][3] = 1.0f;
+      c.x[i] = v[i][0], c.y[i] = v[i][1], c.z[i] = v[i][2], c.w[i] = v[i][3];
+    }
+    const SnappedTriangles<1> s = snapTriangles(ctx, c);
+    const PixelRect r{s.x0[0], s.y0[0], s.x1[0], s.y1[0]};
+    const int64_t area2 = (int64_t(s.x[1][0]) - s.x[0][0]) * (int64_t(s.y[2][0]) - s.y[0][0]) -
+                          (int64_t(s.x[2][0]) - s.x[0][0]) * (int64_t(s.y[1][0]) - s.y[0][0]);
+    if (area2 == 0 || r.x0 >= r.x1 || r.y0 >= r.y1) {
+      EXPECT_EQ(SetupResult(s.result[0]), SetupResult::CulledArea);
+      continue;
+    }
+    const float* vp[3] = {v[0], v[1], v[2]};
+    TriangleSetup t;
+    completeSetup(ctx, vp, snappedLane(s, 0), t);
+    bool covered = false;
+    for (int y = r.y0; y < r.y1; ++y) {
+      for (int x = r.x0; x < r.x1; ++x) {
+        int64_t e[3];
+        for (int i = 0; i < 3; ++i)
+          e[i] = t.edge(i, int64_t(x) * kSubpixelOne + kSubpixelOne / 2,
+                        int64_t(y) * kSubpixelOne + kSubpixelOne / 2);
+        covered = covered || t.covers(e);
+      }
+    }
+    const bool small = r.x1 - r.x0 <= 2 && r.y1 - r.y0 <= 2;
+    const SetupResult want = small && !covered ? SetupResult::CulledArea : SetupResult::Ok;
+    ASSERT_EQ(SetupResult(s.result[0]), want)
+        << "triangle " << n << ", bounds " << r.x0 << "," << r.y0 << " - " << r.x1 << "," << r.y1
+        << (covered ? ", covered" : ", not covered");
+    if (!small) {
+      ++large;
+    } else {
+      ++(covered ? keptSmall : culledSmall);
+    }
+  }
+  // Each case occurs often.
+  EXPECT_GT(culledSmall, 1000);
+  EXPECT_GT(keptSmall, 1000);
+  EXPECT_GT(large, 1000);
+}
+
 }  // namespace
 }  // namespace tessera::setup
