@@ -196,6 +196,52 @@ TEST(ValidationTest, LongIndexListsOfEveryTypeAreRangeChecked) {
   }
 }
 
+// A list of more than two of validation's chunks of 2^18 indices is range-checked in chunks over the
+// threads: a bad index is found in the first, a middle or the last chunk, the greatest index sets the
+// range wherever it lies, and restart indices in any chunk are left out.
+TEST(ValidationTest, IndexListsOfManyChunksAreRangeCheckedOnEveryThreadCount) {
+  constexpr uint32_t kRestart = 0xffffffffu;
+  std::vector<uint32_t> list;
+  for (uint32_t i = 0; i < 3 * 200'000; ++i) list.push_back(i % 6);
+  for (const size_t at : {size_t(70'000), size_t(400'000), size_t(599'000)}) list[at] = kRestart;
+  for (const int threads : {1, 2, 3}) {
+    const std::string what = std::to_string(threads) + " threads";
+    // The fixture as an indexed draw of `indices` with restarts (the buffer outlives the draw).
+    auto indexed = [threads](const Buffer& indices, uint32_t count, int32_t baseVertex) {
+      return [&indices, threads, count, baseVertex](Fixture& f) {
+        f.renderer.setThreadCount(threads);
+        f.inputs.indexBuffer = &indices;
+        f.inputs.indexType = IndexType::UInt32;
+        f.state.primitiveRestart = true;
+        f.args.indexed = true;
+        f.args.count = count;
+        f.args.baseVertex = baseVertex;
+      };
+    };
+    {
+      Fixture f;
+      const Buffer b = Buffer::from(list);
+      indexed(b, uint32_t(list.size()), 0)(f);
+      EXPECT_NO_THROW(f.draw()) << what;
+      EXPECT_EQ(test::red8(f.color, 5, 5), 255) << what;
+    }
+    for (const size_t at : {size_t(5), size_t(300'001), size_t(599'999)}) {
+      std::vector<uint32_t> bad = list;
+      bad[at] = 6;  // one past the last vertex
+      const Buffer b = Buffer::from(bad);
+      expectDrawError(indexed(b, uint32_t(bad.size()), 0), ErrorCode::OutOfRange, {"buffer"},
+                      what + ": index 6 at " + std::to_string(at));
+    }
+    // The least index, in the last chunk, below -baseVertex.
+    std::vector<uint32_t> low = list;
+    for (uint32_t& i : low) i = i == kRestart ? i : i + 2;
+    low[598'765] = 1;
+    const Buffer b = Buffer::from(low);
+    expectDrawError(indexed(b, uint32_t(low.size()), -2), ErrorCode::OutOfRange,
+                    {"index 1 at position 598765", "baseVertex -2"}, what + ": negative vertex");
+  }
+}
+
 TEST(ValidationTest, IndexThatReadsAVertexPastTheEndOfItsBufferThrowsOutOfRange) {
   static const Buffer bad = Buffer::from(std::vector<uint32_t>{0, 1, 2, 3, 4, 6});
   expectDrawError(

@@ -1129,7 +1129,8 @@ int Renderer::threadCount() const { return pool_ ? pool_->threadCount() : 1; }
 
 void Renderer::draw(const Framebuffer& target, const PipelineState& state, const VertexInputs& inputs,
                     const ShaderSet& shaders, const DrawArgs& args) {
-  const pipeline::DrawExtent extent = pipeline::validateDraw(target, state, inputs, shaders, args);
+  const pipeline::DrawExtent extent =
+      pipeline::validateDraw(target, state, inputs, shaders, args, pool_.get());
   if (args.count == 0 || args.instanceCount == 0) return;
   if (!scratch_) scratch_ = std::make_unique<DrawScratch>();
   const bool fast = path_ == RenderPath::Fast;

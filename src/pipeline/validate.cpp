@@ -1,11 +1,15 @@
 #include "pipeline/validate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include <tessera/core/error.hpp>
 #include <tessera/simd/lanes.hpp>
+
+#include "pipeline/thread_pool.hpp"
 
 namespace tessera::pipeline {
 
@@ -43,13 +47,31 @@ IndexRange indexRangeOf(const std::byte* p, uint64_t n, bool skipRestart, uint32
   }
   return r;
 }
-IndexRange indexRange(const std::byte* p, IndexType type, uint64_t n, bool skipRestart, uint32_t restart) {
+IndexRange indexRangeOfType(const std::byte* p, IndexType type, uint64_t n, bool skipRestart,
+                            uint32_t restart) {
   switch (type) {
     case IndexType::UInt8: return indexRangeOf<uint8_t>(p, n, skipRestart, restart);
     case IndexType::UInt16: return indexRangeOf<uint16_t>(p, n, skipRestart, restart);
     case IndexType::UInt32: return indexRangeOf<uint32_t>(p, n, skipRestart, restart);
   }
   return {};
+}
+// Indices per task where the pool shares the pass: W4's 3 M indices in 12 tasks.
+constexpr uint64_t kRangeChunk = uint64_t(1) << 18;
+// The range in chunks over the pool's threads, where there is one and more than two chunks: the least and
+// greatest of the chunks' are the same whatever thread took which.
+IndexRange indexRange(const std::byte* p, IndexType type, uint64_t n, bool skipRestart, uint32_t restart,
+                      ThreadPool* pool) {
+  if (!pool || n <= 2 * kRangeChunk) return indexRangeOfType(p, type, n, skipRestart, restart);
+  const uint64_t size = indexTypeSize(type);
+  std::vector<IndexRange> parts(size_t((n + kRangeChunk - 1) / kRangeChunk));
+  pool->parallelFor(uint32_t(parts.size()), [&](uint32_t c, int) {
+    const uint64_t from = c * kRangeChunk;
+    parts[c] = indexRangeOfType(p + from * size, type, std::min(kRangeChunk, n - from), skipRestart, restart);
+  });
+  IndexRange r;
+  for (const IndexRange& part : parts) r.lo = std::min(r.lo, part.lo), r.hi = std::max(r.hi, part.hi);
+  return r;
 }
 [[noreturn]] void fail(ErrorCode code, const std::string& message) { throw Error(code, message); }
 
@@ -252,7 +274,7 @@ uint32_t restartIndex(IndexType type) {
 }
 
 DrawExtent validateDraw(const Framebuffer& fb, const PipelineState& state, const VertexInputs& inputs,
-                        const ShaderSet& shaders, const DrawArgs& args) {
+                        const ShaderSet& shaders, const DrawArgs& args, ThreadPool* pool) {
   if (!shaders.table || !shaders.vertexShader || !shaders.fragmentShader) {
     fail(ErrorCode::InvalidArgument, "ShaderSet: no shaders bound (use bindShaders(vs, fs))");
   }
@@ -283,7 +305,7 @@ DrawExtent validateDraw(const Framebuffer& fb, const PipelineState& state, const
     const uint32_t restart = restartIndex(inputs.indexType);
     const std::byte* indices = inputs.indexBuffer->bytes().data() + inputs.indexOffset + args.first * isz;
     const IndexRange range =
-        indexRange(indices, inputs.indexType, args.count, state.primitiveRestart, restart);
+        indexRange(indices, inputs.indexType, args.count, state.primitiveRestart, restart, pool);
     if (range.lo <= range.hi) {
       // Adding baseVertex keeps the order, so the least and greatest
       // vertex numbers come from the least and greatest indices.

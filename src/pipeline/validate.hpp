@@ -16,8 +16,11 @@ struct DrawExtent {
   int width = 0, height = 0;  // of the framebuffer
 };
 
+class ThreadPool;
+
+// `pool`, where given, shares the pass over a long index list (the least and greatest index).
 DrawExtent validateDraw(const Framebuffer& fb, const PipelineState& state, const VertexInputs& inputs,
-                        const ShaderSet& shaders, const DrawArgs& args);
+                        const ShaderSet& shaders, const DrawArgs& args, ThreadPool* pool = nullptr);
 
 // The index at position i of an indexed draw (the buffer was validated).
 // Inline: the front end reads every index twice (marking, then assembly).
