@@ -197,13 +197,19 @@ TEST(ValidationTest, LongIndexListsOfEveryTypeAreRangeChecked) {
 }
 
 // A list of more than two of validation's chunks of 2^18 indices is range-checked in chunks over the
-// threads: a bad index is found in the first, a middle or the last chunk, the greatest index sets the
-// range wherever it lies, and restart indices in any chunk are left out.
+// threads: a bad index is found in the first, a middle or the last chunk, the least and greatest indices
+// set the range from whichever chunk holds them, and restart indices in any chunk are left out. Mostly
+// restarts, so that the draws that pass validation draw a few triangles: the quad's first triangle in the
+// first chunk and its second in the last, the first again in between.
 TEST(ValidationTest, IndexListsOfManyChunksAreRangeCheckedOnEveryThreadCount) {
   constexpr uint32_t kRestart = 0xffffffffu;
-  std::vector<uint32_t> list;
-  for (uint32_t i = 0; i < 3 * 200'000; ++i) list.push_back(i % 6);
-  for (const size_t at : {size_t(70'000), size_t(400'000), size_t(599'000)}) list[at] = kRestart;
+  std::vector<uint32_t> list(600'000, kRestart);
+  auto put = [&](size_t at, std::initializer_list<uint32_t> triangle) {
+    std::copy(triangle.begin(), triangle.end(), list.begin() + std::ptrdiff_t(at));
+  };
+  put(10, {0, 1, 2});
+  for (size_t at = 1'000; at < 590'000; at += 9'000) put(at, {1, 2, 0});
+  put(599'100, {3, 4, 5});
   for (const int threads : {1, 2, 3}) {
     const std::string what = std::to_string(threads) + " threads";
     // The fixture as an indexed draw of `indices` with restarts (the buffer outlives the draw).

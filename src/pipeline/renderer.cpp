@@ -707,8 +707,9 @@ class DrawContext {
 
   // The clip codes of the triangle's three slots, read once for assembly and
   // the front of setup: false (counted invalid) where a position is not
-  // finite; else with the planes that reject the triangle (all three vertices
-  // outside) and those it crosses (drawTriangle's tests) in p.
+  // finite; else true, with p.leftToDrawTriangle set where the frustum
+  // rejects the triangle (all three vertices outside one plane) or it crosses
+  // a plane it is clipped against (drawTriangle's tests).
   bool readCodes(PendingTriangle& p, PipelineStats& stats) const {
     const uint16_t* c = scratch_.codes.data();
     uint32_t outsideAll = ~0u, outsideAny = 0, clip = 0;
