@@ -513,7 +513,7 @@ class DrawContext {
                                    stats_.verticesReferenced += uint64_t(p.vertexCount);
                                    interp_.primitiveId = primitiveId_++;
                                    interp_.flat = v[p.provoking] + layout_.varyingOffset();
-                                   if (!finitePositions(slot, p.vertexCount)) {
+                                   if (!codesOf(slot, p.vertexCount).finite()) {
                                      ++stats_.primitivesInvalid;
                                      return;
                                    }
@@ -553,37 +553,39 @@ class DrawContext {
     return &part;
   }
 
-  // Trivial reject, clipping and setup of one triangle. Reads only shared
-  // draw state and writes only `sink`, so parts of a draw can run in parallel.
-  // From the vertices' clip codes: whether the frustum rejects the triangle
-  // (all three outside one plane), and the planes it must be clipped against.
-  template <class Slot> bool rejectedByFrustum(const Slot slot[3]) const {
+  // The clip codes of a primitive's n vertices (storeCodes), read once and
+  // combined: whether their positions are all finite, whether the frustum
+  // rejects the primitive (all of them outside one plane), and the planes it
+  // must be clipped against.
+  struct PrimitiveCodes {
+    uint32_t outsideAll = ~0u, outsideAny = 0, clip = 0;
+    bool finite() const { return (outsideAny & kNotFinite) == 0; }
+    bool rejected() const { return (outsideAll & kPlaneBits) != 0; }
+  };
+  template <class Slot> PrimitiveCodes codesOf(const Slot* slot, int n) const {
     const uint16_t* c = scratch_.codes.data();
-    return (c[slot[0] * 2] & c[slot[1] * 2] & c[slot[2] * 2] & kPlaneBits) != 0;
-  }
-  // Whether the shaded positions of the n slots are all finite: the flag storeCodes keeps with the codes.
-  template <class Slot> bool finitePositions(const Slot* slot, int n) const {
-    const uint16_t* c = scratch_.codes.data();
-    uint32_t outside = 0;
-    for (int i = 0; i < n; ++i) outside |= c[size_t(slot[i]) * 2];
-    return (outside & kNotFinite) == 0;
-  }
-  template <class Slot> uint32_t planesToClip(const Slot slot[3]) const {
-    const uint16_t* c = scratch_.codes.data();
-    return c[slot[0] * 2 + 1] | c[slot[1] * 2 + 1] | c[slot[2] * 2 + 1];
+    PrimitiveCodes p;
+    for (int i = 0; i < n; ++i) {
+      const uint16_t* codes = c + size_t(slot[i]) * 2;
+      p.outsideAll &= codes[0], p.outsideAny |= codes[0], p.clip |= codes[1];
+    }
+    return p;
   }
   // Only a degenerate cut can leave w <= 0 after clipping: nothing to draw.
   static bool positiveW(const float* const v[3]) {
     return v[0][3] > 0.0f && v[1][3] > 0.0f && v[2][3] > 0.0f;
   }
 
+  // Trivial reject, clipping and setup of one triangle. Reads only shared
+  // draw state and writes only `sink`, so parts of a draw can run in parallel.
   void drawTriangle(const float* const v[3], const size_t slot[3], uint32_t primitiveId, const float* flat,
                     TriangleSink& sink) {
-    if (rejectedByFrustum(slot)) {
+    const PrimitiveCodes codes = codesOf(slot, 3);
+    if (codes.rejected()) {
       ++sink.stats.primitivesRejected;
       return;
     }
-    const uint32_t clip = planesToClip(slot);
+    const uint32_t clip = codes.clip;
     if (!clip) {
       rasterTriangle(v, primitiveId, flat, sink);
       return;
@@ -711,17 +713,12 @@ class DrawContext {
   // rejects the triangle (all three vertices outside one plane) or it crosses
   // a plane it is clipped against (drawTriangle's tests).
   bool readCodes(PendingTriangle& p, PipelineStats& stats) const {
-    const uint16_t* c = scratch_.codes.data();
-    uint32_t outsideAll = ~0u, outsideAny = 0, clip = 0;
-    for (int k = 0; k < 3; ++k) {
-      const uint16_t* codes = c + size_t(p.slot[k]) * 2;
-      outsideAll &= codes[0], outsideAny |= codes[0], clip |= codes[1];
-    }
-    if (outsideAny & kNotFinite) {
+    const PrimitiveCodes codes = codesOf(p.slot, 3);
+    if (!codes.finite()) {
       ++stats.primitivesInvalid;
       return false;
     }
-    p.leftToDrawTriangle = (outsideAll & kPlaneBits) != 0 || clip != 0;
+    p.leftToDrawTriangle = codes.rejected() || codes.clip != 0;
     return true;
   }
 
