@@ -1,7 +1,7 @@
 // Primitive types and draw forms: points (fixed and shader sizes), lines and
 // line strips (half-open endpoints), triangle strips and fans (winding),
 // indexed draws with each index type, baseVertex, primitive restart and
-// instancing with per-instance attributes and divisors.
+// instancing with per-instance attributes and divisors, primitive ids.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -343,6 +343,66 @@ TEST_P(PrimitivesTest, PerInstanceAttributesAdvancePerDivisorInstancesFromFirstI
       }
     }
   EXPECT_EQ(r.stats().primitivesAssembled, 8u);
+}
+
+// gl_PrimitiveID / SV_PrimitiveID: the draw's triangles counted from 0 in draw order, from 0 again for
+// each instance (instance 1 is moved 16 px right).
+struct InstanceOffsetVs {
+  static constexpr int kVaryingCount = 0;
+  template <class F> void operator()(const VertexInput<F>& in, VertexOutput<F>& out) const {
+    out.position = in.attributes[0];
+    out.position.x = out.position.x + simd::toFloat(in.instanceIndex) * F(16.0f * 2 / kS);
+  }
+};
+struct PrimitiveIdFs {
+  template <class F> void operator()(const FragmentInput<F>& in, FragmentOutput<F>& out) const {
+    out.colors[0] = Vec4<F>(F(float(in.primitiveId) / 255), F(1.0f), F(0.0f), F(1.0f));
+  }
+};
+
+TEST_P(PrimitivesTest, PrimitiveIdCountsTheTrianglesOfEachInstanceInDrawOrder) {
+  // 4 x 8 cells of 4 x 4 px in the left half, two triangles each: 64 triangles, several groups of the front
+  // end. Cell c's first triangle covers its top-right pixel, its second its bottom-left one.
+  std::vector<Vec4f> v;
+  std::vector<uint32_t> indices;
+  for (int cy = 0; cy < 8; ++cy)
+    for (int cx = 0; cx < 4; ++cx) {
+      const double x = 4 * cx, y = 4 * cy;
+      for (const auto& p : {Vec2d{x, y}, Vec2d{x + 4, y}, Vec2d{x + 4, y + 4}, Vec2d{x, y},
+                            Vec2d{x + 4, y + 4}, Vec2d{x, y + 4}}) {
+        indices.push_back(uint32_t(v.size()));
+        v.push_back(at(p.x, p.y));
+      }
+    }
+  for (int threads : {1, 2})
+    for (bool indexed : {false, true}) {
+      test::Streams streams({v});
+      const Buffer indexBuffer = Buffer::from(indices);
+      streams.inputs.indexBuffer = &indexBuffer;
+      ColorTarget color(kS, kS);
+      color.clear({0, 0, 0, 0});
+      Framebuffer fb{{&color}, nullptr};
+      PipelineState state;
+      state.raster.convention = GetParam();
+      InstanceOffsetVs vs;
+      PrimitiveIdFs fs;
+      DrawArgs args;
+      args.count = uint32_t(v.size());
+      args.indexed = indexed;
+      args.instanceCount = 2;
+      Renderer r(threads);
+      r.draw(fb, state, streams.inputs, bindShaders(vs, fs), args);
+      for (int instance = 0; instance < 2; ++instance)
+        for (int cell = 0; cell < 32; ++cell) {
+          const int x = instance * 16 + 4 * (cell % 4), y = 4 * (cell / 4);
+          ASSERT_EQ(int(test::red8(color, x + 3, y)), 2 * cell)
+              << "threads " << threads << " indexed " << indexed << " instance " << instance << " cell "
+              << cell;
+          ASSERT_EQ(int(test::red8(color, x, y + 3)), 2 * cell + 1)
+              << "threads " << threads << " indexed " << indexed << " instance " << instance << " cell "
+              << cell;
+        }
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Conventions, PrimitivesTest,

@@ -18,6 +18,7 @@
 
 #include <tessera/core/error.hpp>
 #include <tessera/pipeline/renderer.hpp>
+#include <tessera/simd/gather.hpp>
 
 #include "geometry/clipper.hpp"
 #include "geometry/primitive_assembly.hpp"
@@ -81,7 +82,16 @@ struct PendingTriangle {
   uint32_t slot[3];
   uint32_t provoking;  // slot of the provoking vertex
   uint32_t primitiveId;
-  bool leftToDrawTriangle;  // the frustum rejects it or it needs clipping (set by readCodes)
+};
+
+// Up to 16 consecutive triangles of a window, a lane each: what the front of
+// setup takes at once. Lanes past the group's count repeat lane 0's slots, so
+// that every lane reads a shaded vertex.
+constexpr int kGroupLanes = 16;
+struct TriangleGroup {
+  uint32_t slot[3][kGroupLanes];    // vertex k of lane g's triangle
+  uint32_t provoking[kGroupLanes];  // the slot of its provoking vertex
+  uint32_t primitiveId[kGroupLanes];
 };
 
 // One part's set-up triangles, in order, and their bins: the part bins each
@@ -119,7 +129,7 @@ class SetupPart {
 // allocating (and page-faulting in) tens of megabytes each time.
 struct DrawScratch {
   std::vector<float> shaded;                       // post-transform vertices, ClipVertex layout, by slot
-  std::vector<uint16_t> codes;                     // per slot: outside code, clip code (geometry/clipper.hpp)
+  std::vector<uint32_t> codes;                     // per slot: outside and clip code (geometry/clipper.hpp)
   std::vector<uint8_t> state;                      // per slot: kUnused, kNeeded, kShaded
   std::vector<raster::BlockRasterScratch> raster;  // per worker
   std::vector<output::TileMemory> tileMemory;      // per worker
@@ -133,9 +143,10 @@ struct DrawScratch {
 namespace {
 
 enum : uint8_t { kUnused = 0, kNeeded = 1, kShaded = 2 };
-// A vertex's two clip codes in 16 bits each: every plane has a bit, and W4's 525,825 vertices keep
-// 2 MB less than in 32 bits. The stored outside code also has kNotFinite where the vertex's position
-// is not finite, so that assembly finds invalid triangles in the codes it reads anyway.
+// A vertex's two clip codes in 16 bits each, one word: the outside code in the low half, the clip code
+// in the high half. Every plane has a bit, and W4's 525,825 vertices keep 2 MB less than in two words;
+// one word per slot is one gather for 16 vertices. The stored outside code also has kNotFinite where the
+// vertex's position is not finite, so that assembly finds invalid triangles in the codes it reads anyway.
 constexpr uint16_t kPlaneBits = uint16_t((1u << geometry::kPlaneCount) - 1u);
 constexpr uint16_t kNotFinite = uint16_t(1u << geometry::kPlaneCount);
 static_assert(geometry::kPlaneCount + 1 <= 16, "clip codes and the finiteness flag are stored as uint16_t");
@@ -165,11 +176,40 @@ template <class Index> struct IndexSlots {
     std::memcpy(&v, indices + uint64_t(pos) * sizeof(Index), sizeof(Index));
     return uint32_t(int64_t(v) + offset);
   }
+  // The slots of positions pos .. pos + n - 1 into out[0 .. n - 1]: from one
+  // pointer (positions apart might wrap), in adds that vectorize (int64(v) +
+  // offset is a slot, below 2^32: the same low 32 bits).
+  void slots(uint32_t pos, int n, uint32_t* out) const {
+    const std::byte* p = indices + uint64_t(pos) * sizeof(Index);
+    for (int i = 0; i < n; ++i) {
+      Index v;
+      std::memcpy(&v, p + size_t(i) * sizeof(Index), sizeof(Index));
+      out[i] = uint32_t(v) + uint32_t(offset);
+    }
+  }
 };
 // The same for a draw without indices: a position is its slot.
 struct SequentialSlots {
   uint32_t operator()(uint32_t pos) const { return pos; }
+  void slots(uint32_t pos, int n, uint32_t* out) const {
+    for (int i = 0; i < n; ++i) out[i] = pos + uint32_t(i);
+  }
 };
+
+// slot[k][g] = the slot of vertex k of the triangle list's triangle g of a
+// group, for g < count, the group's first triangle at draw position pos.
+template <class SlotOf>
+void slotsOfGroup(const SlotOf& slotOf, uint32_t pos, int count, uint32_t slot[3][kGroupLanes]) {
+  if (count == kGroupLanes) {
+    uint32_t records[3 * kGroupLanes];
+    slotOf.slots(pos, 3 * kGroupLanes, records);
+    simd::recordsOfThreeAsLanes(records, slot);
+    return;
+  }
+  for (int g = 0; g < count; ++g) {
+    for (int k = 0; k < 3; ++k) slot[k][g] = slotOf(pos + 3 * uint32_t(g) + uint32_t(k));
+  }
+}
 
 // Everything one draw needs, set up once.
 // The pending fast clears a draw applies tile by tile, just before it renders
@@ -314,7 +354,7 @@ class DrawContext {
     slots_.clear();
     const size_t slots = direct_ ? size_t(range) : 0;
     if (scratch_.shaded.size() < slots * stride) scratch_.shaded.resize(slots * stride);
-    if (scratch_.codes.size() < slots * 2) scratch_.codes.resize(slots * 2);
+    if (scratch_.codes.size() < slots) scratch_.codes.resize(slots);
     scratch_.state.assign(slots, kUnused);
   }
 
@@ -453,10 +493,8 @@ class DrawContext {
     const simd::Int<N> clip = planes_.clipCodes(p, o.clipDistances.data());
     const auto finite = simd::isFinite(p.x) & simd::isFinite(p.y) & simd::isFinite(p.z) & simd::isFinite(p.w);
     const simd::Int<N> flagged = outside | simd::select(finite, simd::Int<N>(0), simd::Int<N>(kNotFinite));
-    for (int i = 0; i < count; ++i) {
-      scratch_.codes[size_t(slots[i]) * 2] = uint16_t(flagged[i]);
-      scratch_.codes[size_t(slots[i]) * 2 + 1] = uint16_t(clip[i]);
-    }
+    const simd::Int<N> words = (flagged & simd::Int<N>(0xffff)) | (clip << 16);
+    for (int i = 0; i < count; ++i) scratch_.codes[slots[i]] = uint32_t(words[i]);
   }
 
   // The slot of the shaded vertex at position `pos` of the draw, shading it
@@ -469,7 +507,7 @@ class DrawContext {
       if (inserted) {
         scratch_.state.push_back(kUnused);
         scratch_.shaded.resize(std::max(scratch_.shaded.size(), (slot + 1) * size_t(layout_.floatCount)));
-        scratch_.codes.resize(std::max(scratch_.codes.size(), (slot + 1) * 2));
+        scratch_.codes.resize(std::max(scratch_.codes.size(), slot + 1));
       }
     }
     if (scratch_.state[slot] != kShaded) {
@@ -557,17 +595,18 @@ class DrawContext {
   // combined: whether their positions are all finite, whether the frustum
   // rejects the primitive (all of them outside one plane), and the planes it
   // must be clipped against.
+  // The code words of a primitive's vertices, and-ed and or-ed.
   struct PrimitiveCodes {
-    uint32_t outsideAll = ~0u, outsideAny = 0, clip = 0;
-    bool finite() const { return (outsideAny & kNotFinite) == 0; }
-    bool rejected() const { return (outsideAll & kPlaneBits) != 0; }
+    uint32_t all = ~0u, any = 0;
+    bool finite() const { return (any & kNotFinite) == 0; }
+    bool rejected() const { return (all & kPlaneBits) != 0; }
+    uint32_t clip() const { return any >> 16; }  // the planes to clip against
   };
   template <class Slot> PrimitiveCodes codesOf(const Slot* slot, int n) const {
-    const uint16_t* c = scratch_.codes.data();
     PrimitiveCodes p;
     for (int i = 0; i < n; ++i) {
-      const uint16_t* codes = c + size_t(slot[i]) * 2;
-      p.outsideAll &= codes[0], p.outsideAny |= codes[0], p.clip |= codes[1];
+      const uint32_t word = scratch_.codes[size_t(slot[i])];
+      p.all &= word, p.any |= word;
     }
     return p;
   }
@@ -585,7 +624,7 @@ class DrawContext {
       ++sink.stats.primitivesRejected;
       return;
     }
-    const uint32_t clip = codes.clip;
+    const uint32_t clip = codes.clip();
     if (!clip) {
       rasterTriangle(v, primitiveId, flat, sink);
       return;
@@ -666,17 +705,20 @@ class DrawContext {
   void deferTriangle(const size_t slot[3], size_t provoking) {
     scratch_.pending.push_back({{uint32_t(slot[0]), uint32_t(slot[1]), uint32_t(slot[2])},
                                 uint32_t(provoking),
-                                interp_.primitiveId,
-                                false});
+                                interp_.primitiveId});
     if (scratch_.pending.size() == kSetupWindow) setUpPending();
   }
 
   void setUpPending() {
     std::vector<PendingTriangle>& pending = scratch_.pending;
     if (pending.empty()) return;
-    setUpTriangles(pending.size(), [&](size_t i, PendingTriangle& p, PipelineStats& stats) {
-      p = pending[i];
-      return readCodes(p, stats);
+    setUpTriangles(pending.size(), [&](size_t first, int count, TriangleGroup& group) {
+      for (int g = 0; g < count; ++g) {
+        const PendingTriangle& p = pending[first + size_t(g)];
+        for (int k = 0; k < 3; ++k) group.slot[k][g] = p.slot[k];
+        group.provoking[g] = p.provoking;
+        group.primitiveId[g] = p.primitiveId;
+      }
     });
     pending.clear();
   }
@@ -694,12 +736,11 @@ class DrawContext {
         const uint32_t n = std::min(uint32_t(kSetupWindow), triangles - t0);
         const uint32_t firstId = primitiveId_;
         primitiveId_ += n;
-        setUpTriangles(n, [&](size_t i, PendingTriangle& p, PipelineStats& stats) {
-          const uint32_t pos = begin + 3 * (t0 + uint32_t(i));
-          for (int k = 0; k < 3; ++k) p.slot[k] = slotOf(pos + uint32_t(k));
-          p.provoking = p.slot[provoking];
-          p.primitiveId = firstId + uint32_t(i);
-          return readCodes(p, stats);
+        setUpTriangles(n, [&](size_t first, int count, TriangleGroup& group) {
+          slotsOfGroup(slotOf, begin + 3 * (t0 + uint32_t(first)), count, group.slot);
+          std::memcpy(group.provoking, group.slot[provoking], sizeof(group.provoking));
+          for (int g = 0; g < kGroupLanes; ++g)
+            group.primitiveId[g] = firstId + uint32_t(first) + uint32_t(g);
         });
         stats_.primitivesAssembled += n;
         stats_.verticesReferenced += 3 * uint64_t(n);
@@ -707,60 +748,58 @@ class DrawContext {
     });
   }
 
-  // The clip codes of the triangle's three slots, read once for assembly and
-  // the front of setup: false (counted invalid) where a position is not
-  // finite; else true, with p.leftToDrawTriangle set where the frustum
-  // rejects the triangle (all three vertices outside one plane) or it crosses
-  // a plane it is clipped against (drawTriangle's tests).
-  bool readCodes(PendingTriangle& p, PipelineStats& stats) const {
-    const PrimitiveCodes codes = codesOf(p.slot, 3);
-    if (!codes.finite()) {
-      ++stats.primitivesInvalid;
-      return false;
-    }
-    p.leftToDrawTriangle = codes.rejected() || codes.clip != 0;
-    return true;
-  }
-
   // Sets up n triangles in kSetupParts parts (in parallel where there is a
   // pool), each binning its own as it sets them up, and makes them the batch
-  // that waits for the back end. source(i, triangle, stats) gives triangle i
-  // of the n, or false for none.
-  template <class Source> void setUpTriangles(size_t n, Source&& source) {
+  // that waits for the back end. fill(first, count, group) puts triangles
+  // first .. first + count - 1 of the n into lanes 0 .. count - 1 of group.
+  template <class Fill> void setUpTriangles(size_t n, Fill&& fill) {
     // The waiting batch may be in the parts: render it before they are reused.
     renderPending();
     const uint32_t parts = kSetupParts;
     if (scratch_.parts.size() < parts) scratch_.parts.resize(parts);
     std::vector<PerThread<PipelineStats>> partStats(parts);
-    const size_t per = (n + parts - 1) / parts;
+    // Whole groups per part, so that only the window's last group is short.
+    const size_t groups = (n + kGroupLanes - 1) / kGroupLanes;
+    const size_t per = (groups + parts - 1) / parts * kGroupLanes;
     const size_t stride = size_t(layout_.floatCount);
     const size_t tiles = size_t(tilesX_) * size_t(tilesY_);
+    // Every slot's offset into the shaded vertices (and so into the codes) is a
+    // signed 32-bit lane, as the groups' gathers and offsets take them, but in
+    // draws of more than 2^31 floats of vertices.
+    const bool offsetsFit = scratch_.shaded.size() <= size_t(INT32_MAX);
     auto setUpPart = [&](uint32_t part, int) {
       SetupPart& out = scratch_.parts[part];
       out.clear();
       out.bins.resize(tiles);
-      out.reserve(per);  // a triangle per triangle, more only where clipping cuts one into several
+      const size_t begin = std::min(n, part * per), end = std::min(n, (part + 1) * per);
+      out.reserve(end - begin);  // a triangle per triangle, more only where clipping cuts one into several
       PipelineStats& stats = partStats[part].value;
       TriangleSink sink{*this, stats, &out};
-      const size_t end = std::min(n, (part + 1) * per);
-      PendingTriangle group[kCullLanes];
-      for (size_t i = part * per; i < end;) {
-        int count = 0;
-        for (; i < end && count < kCullLanes; ++i) count += source(i, group[count], stats) ? 1 : 0;
-        const CulledGroup c = cullGroup(group, count, stats);
-        for (int g = 0; g < count; ++g) {
-          if ((c.culled >> g) & 1u) continue;
-          const PendingTriangle& p = group[g];
-          const size_t slot[3] = {p.slot[0], p.slot[1], p.slot[2]};
+      TriangleGroup group;
+      for (size_t i = begin; i < end; i += kGroupLanes) {
+        const int count = int(std::min<size_t>(kGroupLanes, end - i));
+        fill(i, count, group);
+        for (int g = count; g < kGroupLanes; ++g) {
+          for (int k = 0; k < 3; ++k) group.slot[k][g] = group.slot[k][0];
+        }
+        const GroupCodes codes = groupCodes(group, offsetsFit);
+        const uint32_t lanes = (1u << count) - 1u;
+        const uint32_t valid = codes.finite & lanes;
+        stats.primitivesInvalid += uint64_t(std::popcount(lanes & ~valid));
+        const CulledGroup c = cullGroup(group, valid & ~codes.toDrawTriangle, offsetsFit, stats);
+        for (uint32_t left = valid & ~c.culled; left; left &= left - 1) {
+          const int g = std::countr_zero(left);
+          const size_t slot[3] = {group.slot[0][g], group.slot[1][g], group.slot[2][g]};
           const float* v[3];
           for (int k = 0; k < 3; ++k) v[k] = scratch_.shaded.data() + slot[k] * stride;
-          const float* flat = scratch_.shaded.data() + size_t(p.provoking) * stride + layout_.varyingOffset();
+          const float* flat =
+              scratch_.shaded.data() + size_t(group.provoking[g]) * stride + layout_.varyingOffset();
           if ((c.kept >> g) & 1u) {
             // Neither rejected nor clipped (drawTriangle's tests), and set up halfway.
             const setup::SnappedTriangle snapped = setup::snappedLane(c.snapped, g);
-            rasterTriangle(v, p.primitiveId, flat, sink, &snapped);
+            rasterTriangle(v, group.primitiveId[g], flat, sink, &snapped);
           } else {
-            drawTriangle(v, slot, p.primitiveId, flat, sink);
+            drawTriangle(v, slot, group.primitiveId[g], flat, sink);
           }
         }
       }
@@ -776,47 +815,72 @@ class DrawContext {
     }
   }
 
-  // The front of setup (setup/triangle_cull.hpp) for up to kCullLanes
-  // triangles at once: the lanes of those it culls, counted as
-  // setupTriangle's results would be, and of those it keeps. Triangles that drawTriangle would
-  // reject or clip, or whose w is not positive, are left to it.
-  static constexpr int kCullLanes = 16;
+  using GroupInt = simd::Int<kGroupLanes>;
+  static GroupInt groupLanes(const uint32_t* words) {
+    GroupInt v;
+    std::memcpy(&v.v, words, sizeof(v.v));
+    return v;
+  }
+
+  // The clip codes of a group's vertices, read once for assembly and the
+  // front of setup (a gather of 16 words per vertex of the triangles where
+  // the slots fit the gather's lanes, else a lane at a time).
+  struct GroupCodes {
+    uint32_t finite;          // lanes whose three positions are finite (the others are invalid)
+    uint32_t toDrawTriangle;  // lanes the frustum rejects or that cross a plane they are clipped against
+  };
+  GroupCodes groupCodes(const TriangleGroup& group, bool offsetsFit) const {
+    const auto* words = reinterpret_cast<const uint8_t*>(scratch_.codes.data());
+    GroupInt all(-1), any(0);
+    for (int k = 0; k < 3; ++k) {
+      GroupInt c;
+      if (offsetsFit) {
+        c = simd::gatherWords<kGroupLanes>(words, groupLanes(group.slot[k]));
+      } else {
+        for (int g = 0; g < kGroupLanes; ++g) c.v[g] = int32_t(scratch_.codes[group.slot[k][g]]);
+      }
+      all = all & c, any = any | c;
+    }
+    const GroupInt none(0);
+    const uint32_t rejected = ~simd::bits((all & GroupInt(kPlaneBits)) == none);
+    const uint32_t clipped = ~simd::bits((any & GroupInt(int32_t(0xffff0000u))) == none);
+    return {simd::bits((any & GroupInt(kNotFinite)) == none), rejected | clipped};
+  }
+
+  // The front of setup (setup/triangle_cull.hpp) for the group's lanes in
+  // `candidates` (drawTriangle would neither reject nor clip them): the lanes
+  // of those it culls, counted as setupTriangle's results would be, and of
+  // those it keeps. Lanes whose w is not positive are left to drawTriangle.
   struct CulledGroup {
     uint32_t culled = 0;  // lanes culled (and counted)
     uint32_t kept = 0;    // lanes the front of setup kept: `snapped` holds them
-    setup::SnappedTriangles<kCullLanes> snapped;
+    setup::SnappedTriangles<kGroupLanes> snapped;
   };
-  CulledGroup cullGroup(const PendingTriangle* group, int count, PipelineStats& stats) const {
+  CulledGroup cullGroup(const TriangleGroup& group, uint32_t candidates, bool offsetsFit,
+                        PipelineStats& stats) const {
     CulledGroup out;
-    const size_t stride = size_t(layout_.floatCount);
-    const float* position[3][kCullLanes];  // vertex k of triangle g: its clip x, y, z, w
-    uint32_t eligible = 0;
-    for (int g = 0; g < count; ++g) {
-      const uint32_t* slot = group[g].slot;
-      if (group[g].leftToDrawTriangle) continue;
-      const float* v[3];
-      for (int k = 0; k < 3; ++k) v[k] = position[k][g] = scratch_.shaded.data() + size_t(slot[k]) * stride;
-      if (positiveW(v)) eligible |= 1u << g;
-    }
-    if (!eligible) return out;
-    // Lanes without a triangle compute the first one's again.
-    const int first = std::countr_zero(eligible);
-    for (int g = 0; g < kCullLanes; ++g) {
-      if (!((eligible >> g) & 1u)) {
-        for (int k = 0; k < 3; ++k) position[k][g] = position[k][first];
-      }
-    }
-    using F = Float<kCullLanes>;
-    using I = simd::Int<kCullLanes>;
-    static_assert(kCullLanes == 16, "the shuffles below take 16 lanes");
+    if (!candidates) return out;
+    using F = Float<kGroupLanes>;
+    using M = simd::Mask<kGroupLanes>;
+    static_assert(kGroupLanes == 16, "the shuffles below take 16 lanes");
     using V4 = simd::detail::VectorOf<float, 4>;
     using V8 = simd::detail::VectorOf<float, 8>;
-    setup::ClipTriangles<kCullLanes> lanes;
+    const float* shaded = scratch_.shaded.data();
+    const uint32_t stride = uint32_t(layout_.floatCount);
+    setup::ClipTriangles<kGroupLanes> lanes;
     for (int k = 0; k < 3; ++k) {
       // Each vertex's (x, y, z, w) as one 16-byte load, four triangles to a vector, then shuffled into
       // one vector per coordinate: fewer operations than a float at a time, and no store to reload.
-      V4 q[kCullLanes];
-      for (int g = 0; g < kCullLanes; ++g) std::memcpy(&q[g], position[k][g], sizeof(V4));
+      V4 q[kGroupLanes];
+      if (offsetsFit) {
+        uint32_t offset[kGroupLanes];
+        const GroupInt offsets = groupLanes(group.slot[k]) * GroupInt(int32_t(stride));
+        std::memcpy(offset, &offsets.v, sizeof(offset));
+        for (int g = 0; g < kGroupLanes; ++g) std::memcpy(&q[g], shaded + offset[g], sizeof(V4));
+      } else {
+        for (int g = 0; g < kGroupLanes; ++g)
+          std::memcpy(&q[g], shaded + size_t(group.slot[k][g]) * stride, sizeof(V4));
+      }
       F::Vec quads[4];
       for (int j = 0; j < 4; ++j) {
         const V8 lo = __builtin_shufflevector(q[4 * j], q[4 * j + 1], 0, 1, 2, 3, 4, 5, 6, 7);
@@ -841,10 +905,25 @@ class DrawContext {
       lanes.w[k] = F::fromVector(
           __builtin_shufflevector(zwA, zwB, 8, 9, 10, 11, 12, 13, 14, 15, 24, 25, 26, 27, 28, 29, 30, 31));
     }
-    out.snapped = setup::snapTriangles(setup_, lanes);
-    const I result = out.snapped.result;
-    const uint32_t face = simd::bits(result == I(int32_t(setup::SetupResult::CulledFace))) & eligible;
-    const uint32_t area = simd::bits(result == I(int32_t(setup::SetupResult::CulledArea))) & eligible;
+    const F zero(0.0f);
+    const uint32_t eligible =
+        candidates & simd::bits((lanes.w[0] > zero) & (lanes.w[1] > zero) & (lanes.w[2] > zero));
+    if (!eligible) return out;
+    if (eligible != (1u << kGroupLanes) - 1u) {
+      // The other lanes (invalid, left to drawTriangle, or past the count) compute the first one's again.
+      const int first = std::countr_zero(eligible);
+      const M keep = M::fromBits(eligible);
+      for (int k = 0; k < 3; ++k) {
+        lanes.x[k] = simd::select(keep, lanes.x[k], F(lanes.x[k][first]));
+        lanes.y[k] = simd::select(keep, lanes.y[k], F(lanes.y[k][first]));
+        lanes.z[k] = simd::select(keep, lanes.z[k], F(lanes.z[k][first]));
+        lanes.w[k] = simd::select(keep, lanes.w[k], F(lanes.w[k][first]));
+      }
+    }
+    setup::snapTriangles(setup_, lanes, out.snapped);
+    const GroupInt result = out.snapped.result;
+    const uint32_t face = simd::bits(result == GroupInt(int32_t(setup::SetupResult::CulledFace))) & eligible;
+    const uint32_t area = simd::bits(result == GroupInt(int32_t(setup::SetupResult::CulledArea))) & eligible;
     stats.primitivesCulledFace += uint64_t(std::popcount(face));
     stats.primitivesCulledArea += uint64_t(std::popcount(area));
     out.culled = face | area;

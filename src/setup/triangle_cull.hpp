@@ -33,6 +33,13 @@ template <int N> struct SnappedTriangles {
   simd::Int<N> result;          // a SetupResult
 };
 
+// The sign of integer-valued doubles below 2^52, as floats: rounding keeps a
+// sign and a nonzero integer stays nonzero, and float compares stay in
+// vectors (GCC 12 compares 16 doubles lane by lane: 100 instructions more).
+template <int N> Float<N> signOf(simd::detail::VectorOf<double, N> d) {
+  return Float<N>::fromVector(__builtin_convertvector(d, typename Float<N>::Vec));
+}
+
 // Lanes whose bounds hold at most 2x2 pixel centres, none of which the
 // triangle covers (a dense mesh has many: slivers between the centres). The
 // rasterizer's test exactly: edge i from vertex a to b of the triangle ordered
@@ -49,9 +56,6 @@ template <int N> simd::Mask<N> missesItsFewPixels(const SnappedTriangles<N>& s, 
   const M few = candidates & (w < I(3)) & (h < I(3));
   if (simd::none(few)) return M(false);
   auto toDouble = [](I v) { return __builtin_convertvector(v.v, D); };
-  // The sign of an integer-valued double below 2^52, as a float: rounding keeps a sign and a nonzero
-  // integer stays nonzero, and float compares stay in vectors (GCC did double ones lane by lane).
-  auto sign = [](D d) { return F::fromVector(__builtin_convertvector(d, typename F::Vec)); };
   // Vertices 1 and 2 swapped where the given order has a negative area (completeSetup's order).
   const I x[3] = {s.x[0], simd::select(s.counterClockwise, s.x[2], s.x[1]),
                   simd::select(s.counterClockwise, s.x[1], s.x[2])};
@@ -75,7 +79,7 @@ template <int N> simd::Mask<N> missesItsFewPixels(const SnappedTriangles<N>& s, 
     for (int cx = 0; cx < 2; ++cx) {
       M covered = (I(cx) < w) & (I(cy) < h);
       for (int i = 0; i < 3; ++i) {
-        const F ei = sign(e[i] + double(cx) * stepX[i] + double(cy) * stepY[i]);
+        const F ei = signOf<N>(e[i] + double(cx) * stepX[i] + double(cy) * stepY[i]);
         covered = covered & ((ei > F(0.0f)) | ((ei == F(0.0f)) & topLeft[i]));
       }
       anyCovered = anyCovered | covered;
@@ -88,13 +92,14 @@ template <int N> simd::Mask<N> missesItsFewPixels(const SnappedTriangles<N>& s, 
 // coordinates times 2^kSubpixelBits stay below 2^24 in magnitude: exact in
 // float once rounded, and in int32; the signed area, a difference of
 // products of 25-bit differences, is exact in double.
+// Written into `s`, which the caller keeps: a group's results are over a
+// kilobyte, and a copy of them cost as much as the rest of a culled group.
 template <int N>
-[[gnu::always_inline]] inline SnappedTriangles<N> snapTriangles(const TriangleSetupContext& ctx,
-                                                                const ClipTriangles<N>& c) {
+[[gnu::always_inline]] inline void snapTriangles(const TriangleSetupContext& ctx, const ClipTriangles<N>& c,
+                                                 SnappedTriangles<N>& s) {
   using F = Float<N>;
   using I = simd::Int<N>;
   using M = simd::Mask<N>;
-  SnappedTriangles<N> s;
   for (int i = 0; i < 3; ++i) {
     F wx, wy;
     ctx.viewport.apply(c.x[i], c.y[i], c.z[i], c.w[i], wx, wy, s.z[i], s.invW[i]);
@@ -106,9 +111,9 @@ template <int N>
   auto toDouble = [](I v) { return __builtin_convertvector(v.v, D); };
   const D area2 = toDouble(s.x[1] - s.x[0]) * toDouble(s.y[2] - s.y[0]) -
                   toDouble(s.x[2] - s.x[0]) * toDouble(s.y[1] - s.y[0]);
-  using IntVec = typename I::Vec;
-  const M zeroArea = M::fromVector(__builtin_convertvector(area2 == D{}, IntVec));
-  s.counterClockwise = M::fromVector(__builtin_convertvector(area2 < D{}, IntVec));
+  const F areaSign = signOf<N>(area2);
+  const M zeroArea = areaSign == F(0.0f);
+  s.counterClockwise = areaSign < F(0.0f);
   s.frontFacing = ctx.frontFace == FrontFace::CounterClockwise ? s.counterClockwise : !s.counterClockwise;
   M culledFace(false);
   switch (ctx.cullMode) {
@@ -142,6 +147,11 @@ template <int N>
 
   const I face(int32_t(SetupResult::CulledFace)), area(int32_t(SetupResult::CulledArea));
   s.result = simd::select(zeroArea, area, simd::select(culledFace, face, simd::select(empty, area, I(0))));
+}
+template <int N>
+SnappedTriangles<N> snapTriangles(const TriangleSetupContext& ctx, const ClipTriangles<N>& c) {
+  SnappedTriangles<N> s;
+  snapTriangles(ctx, c, s);
   return s;
 }
 

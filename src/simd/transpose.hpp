@@ -1,7 +1,12 @@
-// Lanes back to records: the vertex stage computes a value for eight vertices
-// per vector (a row per value), and the stages after it read each vertex's
-// values side by side (a record per vertex).
+// Lanes back to records and records to lanes: the vertex stage computes a
+// value for eight vertices per vector (a row per value), and the stages after
+// it read each vertex's values side by side (a record per vertex); a triangle
+// list holds each triangle's three indices side by side, and the front of
+// setup takes each of the three for 16 triangles per vector.
 #pragma once
+
+#include <cstring>
+#include <utility>
 
 #include <tessera/simd/lanes.hpp>
 
@@ -34,6 +39,32 @@ inline void storeLanesAsRecords(const Float<8>* const rows[8], float* const reco
     lane[m + 4] = __builtin_shufflevector(u[m], u[m + 4], 4, 5, 6, 7, 12, 13, 14, 15);
   }
   for (int i = 0; i < count; ++i) std::memcpy(records[i], &lane[i], sizeof(V));
+}
+
+namespace detail {
+// Element 3g + k of the 48 words (a, b, c), for g = 0..15: those of a and b in
+// one shuffle, then those of c in a second.
+template <int K, size_t... G>
+VectorOf<uint32_t, 16> recordColumn(VectorOf<uint32_t, 16> a, VectorOf<uint32_t, 16> b,
+                                    VectorOf<uint32_t, 16> c, std::index_sequence<G...>) {
+  const VectorOf<uint32_t, 16> ab =
+      __builtin_shufflevector(a, b, (3 * int(G) + K < 32 ? 3 * int(G) + K : 0)...);
+  return __builtin_shufflevector(ab, c, (3 * int(G) + K < 32 ? int(G) : 3 * int(G) + K - 16)...);
+}
+}  // namespace detail
+
+// Word k of the 16 records of three words at records[0..47] as lanes[k][0..15]: six shuffles, where a
+// word at a time is 48 loads and 48 stores.
+inline void recordsOfThreeAsLanes(const uint32_t* records, uint32_t lanes[3][16]) {
+  using V = detail::VectorOf<uint32_t, 16>;
+  V a, b, c;
+  std::memcpy(&a, records, sizeof(V));
+  std::memcpy(&b, records + 16, sizeof(V));
+  std::memcpy(&c, records + 32, sizeof(V));
+  const V column[3] = {detail::recordColumn<0>(a, b, c, std::make_index_sequence<16>{}),
+                       detail::recordColumn<1>(a, b, c, std::make_index_sequence<16>{}),
+                       detail::recordColumn<2>(a, b, c, std::make_index_sequence<16>{})};
+  for (int k = 0; k < 3; ++k) std::memcpy(lanes[k], &column[k], sizeof(V));
 }
 
 }  // namespace tessera::simd

@@ -29,5 +29,16 @@ TEST(Transpose, EachLaneOfEightRowsBecomesARecord) {
   }
 }
 
+TEST(Transpose, EachWordOfSixteenRecordsOfThreeBecomesALane) {
+  // Distinct words, none equal to its position, so that a shuffle that picks the wrong element shows.
+  uint32_t records[48];
+  for (int i = 0; i < 48; ++i) records[i] = 0x9E3779B9u * uint32_t(i + 1);
+  uint32_t lanes[3][16];
+  recordsOfThreeAsLanes(records, lanes);
+  for (int k = 0; k < 3; ++k) {
+    for (int g = 0; g < 16; ++g) EXPECT_EQ(lanes[k][g], records[3 * g + k]) << "word " << k << ", lane " << g;
+  }
+}
+
 }  // namespace
 }  // namespace tessera::simd

@@ -83,6 +83,7 @@
 #include <tessera/math/vec.hpp>
 #include <tessera/pipeline/shader.hpp>
 #include <tessera/pipeline/unorm8_color.hpp>
+#include <tessera/simd/gather.hpp>
 #include <tessera/simd/lanes.hpp>
 #include <tessera/texture/format.hpp>
 #include <tessera/texture/sampled_texture.hpp>
@@ -220,28 +221,7 @@ template <class F> struct Unorm8Result {
   [[gnu::always_inline]] static Type fromFloats(const Vec4<F>& v) { return packUnorm8(v); }
 };
 
-// The 32-bit words at base + 4 index[i] (AVX2 gathers where the build has them; loads are exact either way).
-template <int N>
-[[gnu::always_inline]] inline simd::Int<N> gatherWords(const uint8_t* base, simd::Int<N> index) {
-#if defined(__AVX2__)
-  using V = typename simd::Int<N>::Vec;
-  const auto* p = reinterpret_cast<const int*>(base);
-  if constexpr (N == 4) return simd::Int<N>::fromVector(V(_mm_i32gather_epi32(p, __m128i(index.v), 4)));
-  if constexpr (N == 8) return simd::Int<N>::fromVector(V(_mm256_i32gather_epi32(p, __m256i(index.v), 4)));
-  if constexpr (N == 16) {
-    using V8 = simd::detail::VectorOf<int32_t, 8>;
-    const V8 lo = V8(_mm256_i32gather_epi32(
-        p, __m256i(__builtin_shufflevector(index.v, index.v, 0, 1, 2, 3, 4, 5, 6, 7)), 4));
-    const V8 hi = V8(_mm256_i32gather_epi32(
-        p, __m256i(__builtin_shufflevector(index.v, index.v, 8, 9, 10, 11, 12, 13, 14, 15)), 4));
-    return simd::Int<N>::fromVector(
-        __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
-  }
-#endif
-  simd::Int<N> r;
-  for (int i = 0; i < N; ++i) std::memcpy(&r.v[i], base + size_t(uint32_t(index[i])) * 4, 4);
-  return r;
-}
+using simd::gatherWords;
 
 // The 32-bit words at base + 4 index[i] and base + 4 index[i] + 4 (the texel
 // to the right of each), loaded as one 64-bit word per lane: half the
