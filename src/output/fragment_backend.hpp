@@ -189,10 +189,13 @@ class alignas(64) FragmentBackend {
   template <int N, int K>
   [[gnu::always_inline]] inline void writeSpanColors(const SpanBatch<K>& at, const uint32_t live[K],
                                                      const FragmentOutput<Float<N>>* out);
+  // One span's writes to one target: its two rows of pixels start at row0 and row0 + pitch.
   template <int N>
-  [[gnu::always_inline]] inline void writeTargetSpan(const SpanTarget& target, const PixelWindow& pixels,
-                                                     int qx, int qy, uint32_t live,
-                                                     const FragmentOutput<Float<N>>& out);
+  [[gnu::always_inline]] inline void writeTargetSpan(const SpanTarget& target, uint32_t* row0, size_t pitch,
+                                                     uint32_t live, const FragmentOutput<Float<N>>& out);
+  template <int N>
+  [[gnu::always_inline]] inline void writeOverSpan(const SpanTarget& target, uint32_t* row0, size_t pitch,
+                                                   uint32_t live, const Vec4<Float<N>>& color);
 
   const Framebuffer& fb_;
   const PipelineState& state_;

@@ -44,19 +44,22 @@ inline void FragmentBackend::shadeSpans(const SpanBatch<K>& at, FragmentInput<Fl
   uint32_t live[K];
   uint32_t shaded = 0;  // bit s: span s has live lanes
   // The small loops over the batch are unrolled: a span's values stay in registers, and the constants are
-  // set up once for the batch. (The colour writes' loop is not: see writeSpanColors.)
+  // set up once for the batch. (The colour writes' loop is not: see writeSpanColors.) The state is read
+  // into locals: the stores to the inputs might alias the members, which would be read again per span.
+  const Convention convention = state_.raster.convention;
+  const bool readsFragCoord = readsFragCoord_, earlyDepth = earlyTests_ && depthStencilActive_;
+  const F minDepth(minDepth_), maxDepth(maxDepth_);
 #pragma GCC unroll 8
   for (int s = 0; s < K; ++s) {
-    if (readsFragCoord_) {
-      const bool openGL = state_.raster.convention == Convention::OpenGL;
+    if (readsFragCoord) {
       in[s].fragCoord.x = F(float(at.qx[s]) + 0.5f) + L::offsetX();
       const F yImage = F(float(at.qy[s]) + 0.5f) + L::offsetY();
-      in[s].fragCoord.y = openGL ? F(float(height_)) - yImage : yImage;
+      in[s].fragCoord.y = convention == Convention::OpenGL ? F(float(height_)) - yImage : yImage;
     }
-    in[s].convention = state_.raster.convention;
-    z[s] = simd::clamp(zIn[s], F(minDepth_), F(maxDepth_));
+    in[s].convention = convention;
+    z[s] = simd::clamp(zIn[s], minDepth, maxDepth);
     live[s] = at.coverage[s];
-    if (earlyTests_ && depthStencilActive_) live[s] = testSpanDepth<N>(at.qx[s], at.qy[s], z[s], live[s]);
+    if (earlyDepth) live[s] = testSpanDepth<N>(at.qx[s], at.qy[s], z[s], live[s]);
     if (live[s]) shaded |= 1u << s;
   }
   if (!shaded) return;
@@ -90,18 +93,22 @@ inline void FragmentBackend::shadeSpans(const SpanBatch<K>& at, FragmentInput<Fl
   stats_.fragmentsShaded += fragments;
 
   uint64_t passed = 0;
+  if (earlyTests_) {
+    // The lanes the tests passed are those shaded.
 #pragma GCC unroll 8
-  for (int s = 0; s < K; ++s) {
-    if (!live[s]) continue;
-    if (!earlyTests_) {
+    for (int s = 0; s < K; ++s) passed += uint64_t(std::popcount(live[s]));
+  } else {
+#pragma GCC unroll 8
+    for (int s = 0; s < K; ++s) {
+      if (!live[s]) continue;
       const uint32_t killed = live[s] & simd::bits(out[s].discarded);
       stats_.fragmentsDiscarded += uint64_t(std::popcount(killed));
       live[s] &= ~killed;
       const F fragDepth =
           shaders_.table->writesDepth ? simd::clamp(out[s].depth, F(minDepth_), F(maxDepth_)) : z[s];
       if (depthStencilActive_) live[s] = testSpanDepth<N>(at.qx[s], at.qy[s], fragDepth, live[s]);
+      passed += uint64_t(std::popcount(live[s]));
     }
-    passed += uint64_t(std::popcount(live[s]));
   }
   if (!passed) return;
   stats_.fragmentsPassed += passed;
@@ -166,23 +173,66 @@ inline void FragmentBackend::writeSpanColors(const SpanBatch<K>& at, const uint3
     // Copies: the pixel stores may alias the members, which would be reloaded for every span.
     const SpanTarget target = spanTargets_[t];
     const PixelWindow pixels = colorWindow_[target.output];
-    // Not unrolled: K copies of a blend's code would not stay in the instruction cache.
+    // The spans' first rows in an unrolled pass, where a block's rows are found an add apart (the loops
+    // below index the spans, which would compute each from its coordinates).
+    uint32_t* row[K];
+#pragma GCC unroll 8
+    for (int s = 0; s < K; ++s) row[s] = pixels.at(at.qx[s], at.qy[s]);
+    // Not unrolled: K copies of a blend's code would not stay in the instruction cache. The "over" blend
+    // of float colours (W2's) has a loop of its own, which tests none of the target's state per span.
+    if (target.blend == SpanTarget::Blend::Over && !target.words) {
 #pragma GCC unroll 1
-    for (int s = 0; s < K; ++s) {
-      if ((pending >> s) & 1u) writeTargetSpan<N>(target, pixels, at.qx[s], at.qy[s], live[s], out[s]);
+      for (int s = 0; s < K; ++s) {
+        if ((pending >> s) & 1u)
+          writeOverSpan<N>(target, row[s], pixels.pitch, live[s], out[s].colors[size_t(target.output)]);
+      }
+    } else {
+#pragma GCC unroll 1
+      for (int s = 0; s < K; ++s) {
+        if ((pending >> s) & 1u) writeTargetSpan<N>(target, row[s], pixels.pitch, live[s], out[s]);
+      }
     }
   }
 }
 
-// One span's writes to one target, whose pixels are `pixels`.
+// blend() with the factors (SrcAlpha or One, OneMinusSrcAlpha) and Add: the
+// same products and sums (a factor of one multiplies exactly), for the lanes
+// `live` of a span.
 template <int N>
-inline void FragmentBackend::writeTargetSpan(const SpanTarget& target, const PixelWindow& pixels, int qx,
-                                             int qy, uint32_t live, const FragmentOutput<Float<N>>& out) {
+inline void FragmentBackend::writeOverSpan(const SpanTarget& target, uint32_t* row0, size_t pitch,
+                                           uint32_t live, const Vec4<Float<N>>& color) {
+  using F = Float<N>;
+  using L = span::Lanes<N>;
+  uint32_t* const row1 = row0 + pitch;
+  const typename L::Words old = L::gather(row0, row1);
+  const Vec4<F> src = span::clamp01(color);
+  const Vec4<F> dst = {span::channel<N>(old, 0), span::channel<N>(old, 1), span::channel<N>(old, 2),
+                       span::channel<N>(old, 3)};
+  const F one(1.0f);
+  const F a = src.w, inverse = one - a;
+  const F colorFactor = target.overColorByAlpha ? a : one;
+  const F alphaFactor = target.overAlphaByAlpha ? a : one;
+  const Vec4<F> blended = {src.x * colorFactor + dst.x * inverse, src.y * colorFactor + dst.y * inverse,
+                           src.z * colorFactor + dst.z * inverse, src.w * alphaFactor + dst.w * inverse};
+  // With both factors in [0, 1] that sum to one, each rounded term is at
+  // most its factor, and their sum at most fl(a + fl(1 - a)) <= 1 + 2^-23
+  // (no NaN: the source is clamped, the destination read from bytes):
+  // the pack needs no clamp. A colour by one (premultiplied) can exceed 1.
+  const typename L::Words packed =
+      target.overColorByAlpha ? span::packInRange<N>(blended) : span::pack<N>(blended);
+  // Masked channels and lanes keep the stored bytes.
+  const typename L::Words write = L::laneWords(live) & target.writeBytes;
+  L::scatter(row0, row1, (packed & write) | (old & ~write));
+}
+
+// One span's writes to one target.
+template <int N>
+inline void FragmentBackend::writeTargetSpan(const SpanTarget& target, uint32_t* row0, size_t pitch,
+                                             uint32_t live, const FragmentOutput<Float<N>>& out) {
   using F = Float<N>;
   using L = span::Lanes<N>;
   constexpr uint32_t kAllLanes = (1u << N) - 1u;
-  uint32_t* const row0 = pixels.at(qx, qy);
-  uint32_t* const row1 = row0 + pixels.pitch;
+  uint32_t* const row1 = row0 + pitch;
   const typename L::Words lanes = L::laneWords(live);
   if (target.words && target.blend == SpanTarget::Blend::Off) {
     // Colour 0 of a shader that writes it as RGBA8 words: stored as they are (the bytes pack() gives for
@@ -202,6 +252,11 @@ inline void FragmentBackend::writeTargetSpan(const SpanTarget& target, const Pix
     L::scatter(row0, row1, span::pack<N>(color));
     return;
   }
+  if (target.blend == SpanTarget::Blend::Over) {
+    // Colour 0 as RGBA8 words is blended as the floats it stands for.
+    writeOverSpan<N>(target, row0, pitch, live, target.words ? unpackUnorm8(out.color0Unorm8) : color);
+    return;
+  }
   const typename L::Words old = L::gather(row0, row1);
   typename L::Words packed;
   if (target.blend == SpanTarget::Blend::Off) {
@@ -212,29 +267,13 @@ inline void FragmentBackend::writeTargetSpan(const SpanTarget& target, const Pix
     s.src = span::clamp01(color);
     s.dst = {span::channel<N>(old, 0), span::channel<N>(old, 1), span::channel<N>(old, 2),
              span::channel<N>(old, 3)};
-    if (target.blend == SpanTarget::Blend::Over) {
-      // blend() with factors (SrcAlpha or One, OneMinusSrcAlpha) and Add:
-      // the same products and sums (a factor of one multiplies exactly).
-      const F one(1.0f);
-      const F a = s.src.w, inverse = one - a;
-      const F colorFactor = target.overColorByAlpha ? a : one;
-      const F alphaFactor = target.overAlphaByAlpha ? a : one;
-      color = {s.src.x * colorFactor + s.dst.x * inverse, s.src.y * colorFactor + s.dst.y * inverse,
-               s.src.z * colorFactor + s.dst.z * inverse, s.src.w * alphaFactor + s.dst.w * inverse};
-      // With both factors in [0, 1] that sum to one, each rounded term is at
-      // most its factor, and their sum at most fl(a + fl(1 - a)) <= 1 + 2^-23
-      // (no NaN: the source is clamped, the destination read from bytes):
-      // the pack needs no clamp. A colour by one (premultiplied) can exceed 1.
-      packed = target.overColorByAlpha ? span::packInRange<N>(color) : span::pack<N>(color);
-    } else {
-      if (target.src1) s.src1 = span::clamp01(out.colors[1]);
-      if (target.constant) {
-        const Vec4f& k = state_.blend.constant;
-        s.constant = span::clamp01(Vec4<F>(k.x, k.y, k.z, k.w));
-      }
-      color = blend(state_.blend.targets[size_t(target.output)], s);
-      packed = span::pack<N>(color);
+    if (target.src1) s.src1 = span::clamp01(out.colors[1]);
+    if (target.constant) {
+      const Vec4f& k = state_.blend.constant;
+      s.constant = span::clamp01(Vec4<F>(k.x, k.y, k.z, k.w));
     }
+    color = blend(state_.blend.targets[size_t(target.output)], s);
+    packed = span::pack<N>(color);
   }
   // Masked channels and lanes keep the stored bytes.
   const typename L::Words write = lanes & target.writeBytes;

@@ -336,6 +336,10 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
     edgeInside[i] = e.lo >= minInside[i];
   }
   const bool inside = edgeInside[0] && edgeInside[1] && edgeInside[2];
+  // The edges each block is tested against: those r is not inside, and none where r is one block (its
+  // pixels are tested at once).
+  uint32_t edgesToTest = 0;
+  for (int i = 0; i < 3 && !singleBlock; ++i) edgesToTest |= uint32_t(!edgeInside[i]) << i;
 
   const bool useHiZ = hiz && backend.hierarchicalZ();
   DepthRange range{};
@@ -406,17 +410,24 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
   };
   // Edge steps between a block's rows of quads and between the two 8-lane
   // spans of a row.
-  int64_t quadStepY[3], halfStepX[3];
-  for (int i = 0; i < 3; ++i) quadStepY[i] = 2 * stepY[i], halfStepX[i] = 4 * stepX[i];
+  int64_t quadStepY[3], halfStepX[3], blockStepX[3];
+  for (int i = 0; i < 3; ++i)
+    quadStepY[i] = 2 * stepY[i], halfStepX[i] = 4 * stepX[i], blockStepX[i] = 8 * stepX[i];
+  // Read once: the shading calls might change them, as far as the compiler knows.
+  const int targetWidth = backend.width(), targetHeight = backend.height();
 
   for (int by = r.y0 & ~(kBlockSize - 1); by < r.y1; by += kBlockSize) {
-    for (int bx = r.x0 & ~(kBlockSize - 1); bx < r.x1; bx += kBlockSize) {
+    // E_i at the top-left pixel of each block of the row, an add from one block to the next.
+    int64_t corner[3];
+    for (int i = 0; i < 3; ++i) corner[i] = edgeAt(i, r.x0 & ~(kBlockSize - 1), by);
+    for (int bx = r.x0 & ~(kBlockSize - 1); bx < r.x1; bx += kBlockSize, corner[0] += blockStepX[0],
+             corner[1] += blockStepX[1], corner[2] += blockStepX[2]) {
       // The block's pixels inside r.
       const int x0 = std::max(bx, r.x0), x1 = std::min(bx + kBlockSize, r.x1);
       const int y0 = std::max(by, r.y0), y1 = std::min(by + kBlockSize, r.y1);
-      bool outside = false, blockInside = !singleBlock;
-      for (int i = 0; i < 3 && !outside && !singleBlock; ++i) {
-        if (edgeInside[i]) continue;
+      bool outside = false, blockInside = true;  // (a single block's mask is singleMask)
+      for (uint32_t left = edgesToTest; left && !outside; left &= left - 1) {
+        const int i = std::countr_zero(left);
         const setup::TriangleSetup::EdgeRange e = t.edgeRange(i, {x0, y0, x1, y1});
         outside = e.hi < minInside[i];
         blockInside = blockInside && e.lo >= minInside[i];
@@ -438,7 +449,9 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
       if (!mask) continue;
       ++stats.blocksRasterized;
 
-      const int tbx = (bx - tile.x0) / kBlockSize, tby = (by - tile.y0) / kBlockSize;
+      // bx >= tile.x0 and by >= tile.y0: unsigned division is a shift.
+      const int tbx = int(unsigned(bx - tile.x0) / kBlockSize),
+                tby = int(unsigned(by - tile.y0) / kBlockSize);
       const output::DepthBounds bounds = useHiZ && !tileRejected ? hiz->get(tbx, tby) : output::DepthBounds{};
       if (tileRejected ||
           (useHiZ && output::rejectsBlock(backend.depthCompare(), range.lo, range.hi, bounds))) {
@@ -453,15 +466,15 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
       }
       const int qx0 = x0 & ~1, qy0 = y0 & ~1;
       // The block's rows of quads as spans: every pixel of the rows lies in the targets.
-      const bool blockSpans = spans && bx + kBlockSize <= backend.width();
+      const bool blockSpans = spans && bx + kBlockSize <= targetWidth;
       // A whole block (most of a large triangle's) has whole spans: no bits to pick.
       const bool whole = mask == ~uint64_t(0);
       int64_t quadRow[3], spanRow[3];
       for (int i = 0; i < 3; ++i) {
-        quadRow[i] = edgeAt(i, qx0, qy0);
-        spanRow[i] = quadRow[i] + (bx - qx0) * stepX[i];
+        spanRow[i] = corner[i] + (qy0 - by) * stepY[i];
+        quadRow[i] = spanRow[i] + (qx0 - bx) * stepX[i];
       }
-      if (whole && blockSpans && by + kBlockSize <= backend.height()) {
+      if (whole && blockSpans && by + kBlockSize <= targetHeight) {
         if (laneWidth == 16) {
           shadeWholeBlock<16>(withTriangle(in16, output::FragmentBackend::kBlockSpans<16>, ready16),
                               offsets16.get(stepX, stepY), spanRow, stepX, stepY, spansInterpolate, bx, by,
@@ -473,7 +486,7 @@ void rasterizeTriangleBlocks(const setup::TriangleSetup& t, const InterpolationI
         }
       } else {
         for (int qy = qy0; qy < y1; qy += 2) {
-          if (blockSpans && qy + 1 < backend.height()) {
+          if (blockSpans && qy + 1 < targetHeight) {
             // The block's row of four quads as one span of 16 lanes or two of 8.
             // At 16 lanes a row with one half empty (most rows of small
             // triangles) runs the other half at 8: the same bits, half the lanes.
