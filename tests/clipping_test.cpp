@@ -108,13 +108,14 @@ TEST_P(ClippingTest, TrianglesCrossingEachSidePlaneWithinTheGuardBandCoverExactl
 }
 
 TEST_P(ClippingTest, TrianglesCrossingEachSidePlaneFarBeyondTheGuardBandCoverTheirVisiblePixels) {
-  // One vertex at NDC +-2000 (64000 px from the centre, past kGuardBandPixels): the cut
-  // points are computed in float, so centres within 1e-3 px of an edge are not compared.
+  // One vertex at NDC +-2000 (64000 px from the centre, past kGuardBandPixels), or +-1e6 (past what
+  // the rasterizer's fixed point holds, so that only the clipper can draw it): the cut points are
+  // computed in float, so centres within 1e-3 px of an edge are not compared.
   const std::vector<std::vector<Ndc>> tris = {
-      {{-2000, 0.3}, {0.8, -0.9}, {0.6, 0.7}},
-      {{2000, -0.2}, {-0.7, 0.8}, {-0.5, -0.6}},
-      {{0.1, 2000}, {-0.9, -0.4}, {0.9, -0.8}},
-      {{-0.3, -2000}, {0.9, 0.5}, {-0.8, 0.9}},
+      {{-2000, 0.3}, {0.8, -0.9}, {0.6, 0.7}},  {{2000, -0.2}, {-0.7, 0.8}, {-0.5, -0.6}},
+      {{0.1, 2000}, {-0.9, -0.4}, {0.9, -0.8}}, {{-0.3, -2000}, {0.9, 0.5}, {-0.8, 0.9}},
+      {{-1e6, 0.3}, {0.8, -0.9}, {0.6, 0.7}},   {{1e6, -0.2}, {-0.7, 0.8}, {-0.5, -0.6}},
+      {{0.1, 1e6}, {-0.9, -0.4}, {0.9, -0.8}},  {{-0.3, -1e6}, {0.9, 0.5}, {-0.8, 0.9}},
   };
   for (const auto& tri : tris) {
     Target t;

@@ -149,7 +149,9 @@ enum : uint8_t { kUnused = 0, kNeeded = 1, kShaded = 2 };
 // vertex's position is not finite, so that assembly finds invalid triangles in the codes it reads anyway.
 constexpr uint16_t kPlaneBits = uint16_t((1u << geometry::kPlaneCount) - 1u);
 constexpr uint16_t kNotFinite = uint16_t(1u << geometry::kPlaneCount);
-static_assert(geometry::kPlaneCount + 1 <= 16, "clip codes and the finiteness flag are stored as uint16_t");
+constexpr int kClipCodeShift = 16;  // where the clip code starts in a slot's word
+static_assert(geometry::kPlaneCount + 1 <= kClipCodeShift,
+              "clip codes and the finiteness flag take 16 bits each");
 
 // What one thread writes all the time (its counters, its hierarchical-Z
 // bounds), a cache line apart from the next thread's: neighbours in a plain
@@ -493,7 +495,7 @@ class DrawContext {
     const simd::Int<N> clip = planes_.clipCodes(p, o.clipDistances.data());
     const auto finite = simd::isFinite(p.x) & simd::isFinite(p.y) & simd::isFinite(p.z) & simd::isFinite(p.w);
     const simd::Int<N> flagged = outside | simd::select(finite, simd::Int<N>(0), simd::Int<N>(kNotFinite));
-    const simd::Int<N> words = (flagged & simd::Int<N>(0xffff)) | (clip << 16);
+    const simd::Int<N> words = (flagged & simd::Int<N>((1 << kClipCodeShift) - 1)) | (clip << kClipCodeShift);
     for (int i = 0; i < count; ++i) scratch_.codes[slots[i]] = uint32_t(words[i]);
   }
 
@@ -600,7 +602,7 @@ class DrawContext {
     uint32_t all = ~0u, any = 0;
     bool finite() const { return (any & kNotFinite) == 0; }
     bool rejected() const { return (all & kPlaneBits) != 0; }
-    uint32_t clip() const { return any >> 16; }  // the planes to clip against
+    uint32_t clip() const { return any >> kClipCodeShift; }  // the planes to clip against
   };
   template <class Slot> PrimitiveCodes codesOf(const Slot* slot, int n) const {
     PrimitiveCodes p;
@@ -843,7 +845,7 @@ class DrawContext {
     }
     const GroupInt none(0);
     const uint32_t rejected = ~simd::bits((all & GroupInt(kPlaneBits)) == none);
-    const uint32_t clipped = ~simd::bits((any & GroupInt(int32_t(0xffff0000u))) == none);
+    const uint32_t clipped = ~simd::bits((any >> kClipCodeShift) == none);
     return {simd::bits((any & GroupInt(kNotFinite)) == none), rejected | clipped};
   }
 
