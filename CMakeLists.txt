@@ -24,10 +24,17 @@ set(TESSERA_ARCH "auto" CACHE STRING "Target instruction set (-march): auto, x86
 set(tessera_march "${TESSERA_ARCH}")
 if(TESSERA_ARCH STREQUAL "auto")
   try_run(arch_probe_ran arch_probe_compiled ${CMAKE_BINARY_DIR}/arch_probe ${CMAKE_SOURCE_DIR}/cmake/arch_probe.cpp
-          RUN_OUTPUT_VARIABLE tessera_march)
-  if(NOT arch_probe_compiled OR NOT arch_probe_ran EQUAL 0 OR NOT tessera_march MATCHES "^x86-64(-v[34])?$")
-    message(FATAL_ERROR "TESSERA_ARCH=auto: the CPU probe cmake/arch_probe.cpp failed (output '${tessera_march}'); "
+          RUN_OUTPUT_VARIABLE tessera_probe)
+  if(NOT arch_probe_compiled OR NOT arch_probe_ran EQUAL 0 OR NOT tessera_probe MATCHES "^x86-64(-v[34])?;(no)?prfchw$")
+    message(FATAL_ERROR "TESSERA_ARCH=auto: the CPU probe cmake/arch_probe.cpp failed (output '${tessera_probe}'); "
                         "name a level instead, e.g. -DTESSERA_ARCH=x86-64-v3")
+  endif()
+  list(GET tessera_probe 0 tessera_march)
+  list(GET tessera_probe 1 tessera_probe_prfchw)
+  # PREFETCHW is in no level; a build for this machine uses it where the CPU has it (a hint: the
+  # images do not change).
+  if(tessera_probe_prfchw STREQUAL "prfchw")
+    set(tessera_extra_isa -mprfchw)
   endif()
 endif()
 include(CheckCXXCompilerFlag)
@@ -36,11 +43,11 @@ if(NOT tessera_march_accepted_${tessera_march})
   message(FATAL_ERROR "TESSERA_ARCH=${TESSERA_ARCH}: the compiler does not accept -march=${tessera_march}; "
                       "expected auto, x86-64-v4, x86-64-v3, x86-64 or another -march value")
 endif()
-message(STATUS "tessera: TESSERA_ARCH=${TESSERA_ARCH}: building with -march=${tessera_march}")
+message(STATUS "tessera: TESSERA_ARCH=${TESSERA_ARCH}: building with -march=${tessera_march} ${tessera_extra_isa}")
 # -mneeded marks the objects with the ISA level they need (GNU_PROPERTY_X86_ISA_1_NEEDED), so that
 # on a CPU without it glibc's loader stops the program with "CPU ISA level is lower than required"
 # before any instruction of the level runs (static initialisers included).
-add_compile_options(-march=${tessera_march} -mneeded -ffp-contract=off -fno-fast-math -Wall -Wextra -Wpedantic -Wno-psabi)
+add_compile_options(-march=${tessera_march} ${tessera_extra_isa} -mneeded -ffp-contract=off -fno-fast-math -Wall -Wextra -Wpedantic -Wno-psabi)
 if(TESSERA_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -696,6 +696,44 @@ TEST(FastPath, AutoTileMemoryFollowsPendingClearsAndHowMuchOfATileTheTrianglesCo
   EXPECT_LT(w4.tilesInTileMemory, w4.tilesTouched);
 }
 
+// Without pending clears, Auto renders a tile in tile memory when its triangles' bounding boxes
+// (clipped to the tile) add up to twice its pixels, counted as the front end bins them: one
+// triangle over the whole target covers each tile once, two cover each twice.
+TEST(FastPath, AutoTileMemoryAddsUpTheTrianglesBoundingBoxesOverEachTile) {
+  ColorTarget color(128, 128, ColorFormat::RGBA8_UNorm);  // 2 x 2 tiles
+  DepthStencilTarget ds(128, 128, DepthFormat::D32_Float);
+  color.clear({0.0f, 0.0f, 0.0f, 1.0f});
+  ds.clear(1.0f, 0);
+  const Framebuffer fb{{&color}, &ds};
+  PipelineState state;
+  state.depth.testEnable = true;
+  state.depth.writeEnable = true;
+  state.depth.compare = CompareOp::LessOrEqual;
+  state.raster.cullMode = CullMode::None;
+  ColorVs vs;
+  ColorFs fs;
+  const ShaderSet shaders = bindShaders(vs, fs);
+  const std::vector<Vec4f> big = {{-1, -1, 0.5f, 1}, {3, -1, 0.5f, 1}, {-1, 3, 0.5f, 1}};
+  const std::vector<Vec4f> grey(3, Vec4f{0.5f, 0.5f, 0.5f, 1});
+  for (int threads : {1, 2}) {
+    SCOPED_TRACE("threads=" + std::to_string(threads));
+    Renderer renderer(threads);
+    renderer.setPath(RenderPath::Fast);
+    test::drawTriangleList(renderer, fb, state, shaders, big, {grey});  // takes the pending clears
+    renderer.resetStats();
+    test::drawTriangleList(renderer, fb, state, shaders, big, {grey});
+    EXPECT_EQ(renderer.stats().tilesTouched, 4u);
+    EXPECT_EQ(renderer.stats().tilesInTileMemory, 0u);
+    renderer.resetStats();
+    std::vector<Vec4f> twice = big, greyTwice = grey;
+    twice.insert(twice.end(), big.begin(), big.end());
+    greyTwice.insert(greyTwice.end(), grey.begin(), grey.end());
+    test::drawTriangleList(renderer, fb, state, shaders, twice, {greyTwice});
+    EXPECT_EQ(renderer.stats().tilesTouched, 4u);
+    EXPECT_EQ(renderer.stats().tilesInTileMemory, 4u);
+  }
+}
+
 // Without TESSERA_LANES: 16 lanes where a Float<16> is one register (an AVX-512 build), else 8.
 TEST(FastPath, DefaultLaneWidthFollowsTheBuildsRegisters) {
   unsetenv("TESSERA_LANES");

@@ -24,6 +24,7 @@
 #include "geometry/primitive_assembly.hpp"
 #include "geometry/vertex_fetch.hpp"
 #include "output/fragment_backend.hpp"
+#include "pipeline/prefetch.hpp"
 #include "pipeline/thread_pool.hpp"
 #include "pipeline/tile_bins.hpp"
 #include "pipeline/validate.hpp"
@@ -64,12 +65,22 @@ setup::PixelRect drawRect(const PipelineState& s, const Viewport& vp, int width,
 }
 
 // A triangle set up and waiting for the threaded back end, with the values
-// that interpolation reads from elsewhere in the single-threaded path.
-struct BinnedTriangle {
-  setup::TriangleSetup setup;
+// that interpolation reads from elsewhere in the single-threaded path. Set up
+// on one thread and rasterized on another, so its bytes cross between the
+// cores' caches: what both read comes first, from the start of a cache line,
+// so that a triangle with few varyings takes few lines (three for W4's six).
+struct alignas(pipeline::kCacheLine) BinnedTriangle {
   uint32_t primitiveId;
+  setup::TriangleSetup setup;
   std::array<float, kMaxVaryings> flat;  // the flat varyings' values are set (interpolation reads no other)
 };
+
+// The bytes of a BinnedTriangle that setup writes and the back end reads, with `varyings` varyings (the
+// flat ones' values aside).
+size_t binnedBytes(int varyings) {
+  return offsetof(BinnedTriangle, setup) + offsetof(setup::TriangleSetup, varyings) +
+         size_t(varyings) * sizeof(setup::TriangleSetup::varyings[0]);
+}
 
 bool isTriangleTopology(Topology t) {
   return t == Topology::TriangleList || t == Topology::TriangleStrip || t == Topology::TriangleFan;
@@ -100,9 +111,11 @@ struct TriangleGroup {
 // capacity still doubles): a larger step would value-initialise, and so make
 // resident, elements that no window fills (a BinnedTriangle is over 600
 // bytes).
-class SetupPart {
+class alignas(pipeline::kCacheLine) SetupPart {
  public:
   BinnedTriangle& next() {
+    // The element a few triangles on was last read by the back end, maybe on the other core.
+    if (size_ + kWriteAhead < items_.size()) pipeline::prefetchForWrite(&items_[size_ + kWriteAhead], bytes_);
     if (size_ == items_.size()) items_.emplace_back();
     return items_[size_];
   }
@@ -111,18 +124,25 @@ class SetupPart {
   void reserve(size_t n) { items_.reserve(n); }
   // Keeps the triangle next() gave, as triangle size() - 1.
   void commit() { ++size_; }
-  void clear() {
+  // Empties the part for triangles of which setup writes the first `bytes` (binnedBytes).
+  void clear(size_t bytes) {
     size_ = 0;
+    bytes_ = bytes;
     bins.clear();
   }
   size_t size() const { return size_; }
   const BinnedTriangle& operator[](size_t i) const { return items_[i]; }
+  // Asks for the bytes of triangle i that the back end reads, set up maybe on the other core.
+  void prefetch(size_t i) const { pipeline::prefetchForRead(&items_[i], bytes_); }
 
   pipeline::TileBins bins;  // of triangles 0 .. size() - 1
 
  private:
+  static constexpr size_t kWriteAhead =
+      8;  // triangles: W4 at two threads took 0.95x the time of none (4 alike)
   std::vector<BinnedTriangle> items_;
   size_t size_ = 0;
+  size_t bytes_ = sizeof(BinnedTriangle);
 };
 
 // Storage that outlives a draw, so that consecutive draws reuse it instead of
@@ -432,17 +452,26 @@ class DrawContext {
     const uint32_t chunks = (slots + kVertexChunk - 1) / kVertexChunk;
     std::vector<uint64_t> shadedPerChunk(chunks, 0);
     const uint32_t base = args_.indexed ? extent_.minVertex : args_.first;
+    const size_t stride = size_t(layout_.floatCount);
     auto shadeChunk = [&](uint32_t chunk, int) {
       const uint32_t end = std::min(slots, (chunk + 1) * kVertexChunk);
       uint32_t group[8];
       int n = 0;
-      for (uint32_t slot = chunk * kVertexChunk; slot < end; ++slot) {
-        if (scratch_.state[slot] != kNeeded) continue;
-        group[n++] = slot;
-        scratch_.state[slot] = kShaded;
-        if (n == 8) {
-          shadeVertices(base, group, n);
-          n = 0;
+      for (uint32_t first = chunk * kVertexChunk; first < end; first += 8) {
+        // The slots two rounds on were last read by the front of setup, maybe on the other core.
+        const uint32_t aheadBegin = std::min(end, first + 16), aheadEnd = std::min(end, first + 24);
+        pipeline::prefetchForWrite(scratch_.shaded.data() + aheadBegin * stride,
+                                   (aheadEnd - aheadBegin) * stride * sizeof(float));
+        pipeline::prefetchForWrite(scratch_.codes.data() + aheadBegin,
+                                   (aheadEnd - aheadBegin) * sizeof(uint32_t));
+        for (uint32_t slot = first; slot < std::min(end, first + 8); ++slot) {
+          if (scratch_.state[slot] != kNeeded) continue;
+          group[n++] = slot;
+          scratch_.state[slot] = kShaded;
+          if (n == 8) {
+            shadeVertices(base, group, n);
+            n = 0;
+          }
         }
       }
       if (n) shadeVertices(base, group, n);
@@ -586,7 +615,7 @@ class DrawContext {
   SetupPart* serialPart() {
     SetupPart& part = scratch_.serial;
     if (pending_.empty() || pending_.back() != &part) {
-      part.clear();
+      part.clear(binnedBytes(layout_.varyingCount));
       part.bins.resize(size_t(tilesX_) * size_t(tilesY_));
       pending_.push_back(&part);
     }
@@ -684,7 +713,7 @@ class DrawContext {
     const int tx0 = r.x0 / kTileSize, tx1 = (r.x1 - 1) / kTileSize;
     const int ty0 = r.y0 / kTileSize, ty1 = (r.y1 - 1) / kTileSize;
     if (tx0 == tx1 && ty0 == ty1) {
-      bins.add(uint32_t(ty0 * tilesX_ + tx0), index);
+      bins.add(uint32_t(ty0 * tilesX_ + tx0), index, uint32_t((r.x1 - r.x0) * (r.y1 - r.y0)));
       return;
     }
     // Single-sampled coverage is decided at pixel centres (multisampled at
@@ -696,7 +725,8 @@ class DrawContext {
                                         std::min(r.x1, (tx + 1) * kTileSize),
                                         std::min(r.y1, (ty + 1) * kTileSize)};
         if (centreCoverage && t.missesRect(tileRect)) continue;
-        bins.add(uint32_t(ty * tilesX_ + tx), index);
+        bins.add(uint32_t(ty * tilesX_ + tx), index,
+                 uint32_t((tileRect.x1 - tileRect.x0) * (tileRect.y1 - tileRect.y0)));
       }
     }
   }
@@ -771,7 +801,7 @@ class DrawContext {
     const bool offsetsFit = scratch_.shaded.size() <= size_t(INT32_MAX);
     auto setUpPart = [&](uint32_t part, int) {
       SetupPart& out = scratch_.parts[part];
-      out.clear();
+      out.clear(binnedBytes(layout_.varyingCount));
       out.bins.resize(tiles);
       const size_t begin = std::min(n, part * per), end = std::min(n, (part + 1) * per);
       out.reserve(end - begin);  // a triangle per triangle, more only where clipping cuts one into several
@@ -1002,19 +1032,22 @@ class DrawContext {
       }
       raster::InterpolationInfo info = interp_;
       for (const SetupPart* part : pending_) {
-        part->bins.forEach(tile, [&](uint32_t i) {
-          const BinnedTriangle& b = (*part)[i];
-          info.flat = b.flat.data();
-          info.primitiveId = b.primitiveId;
-          if (backend.samples() > 1) {
-            // Multisampling runs the reference rasterizer's per-sample coverage, tile by tile.
-            raster::rasterizeTriangle(b.setup, info, clip, backend);
-          } else {
-            raster::rasterizeTriangleBlocks(b.setup, info, clip, backend,
-                                            fb_.depthStencil ? &bounds : nullptr, laneWidth_,
-                                            scratch_.raster[size_t(worker)], stats);
-          }
-        });
+        part->bins.forEach(
+            tile,
+            [&](uint32_t i) {
+              const BinnedTriangle& b = (*part)[i];
+              info.flat = b.flat.data();
+              info.primitiveId = b.primitiveId;
+              if (backend.samples() > 1) {
+                // Multisampling runs the reference rasterizer's per-sample coverage, tile by tile.
+                raster::rasterizeTriangle(b.setup, info, clip, backend);
+              } else {
+                raster::rasterizeTriangleBlocks(b.setup, info, clip, backend,
+                                                fb_.depthStencil ? &bounds : nullptr, laneWidth_,
+                                                scratch_.raster[size_t(worker)], stats);
+              }
+            },
+            [part](uint32_t next) { part->prefetch(next); });
       }
       if (local) backend.endTileMemory();
     };
@@ -1029,7 +1062,8 @@ class DrawContext {
 
   // Whether the tile `r` (in the target) renders in tile memory: where the
   // back end allows it, and in the Auto mode where its targets all wait for a
-  // clear or its triangles' bounding boxes cover it at least twice. Loading
+  // clear or its triangles' bounding boxes cover it at least twice (summed as
+  // the front end bins them, so that no triangle is read for it). Loading
   // and writing out the tile is two passes over its words, which in-place
   // rendering saves where a few small triangles touch only some of them. A
   // tile that waits for its clears needs no load: in tile memory it is filled
@@ -1040,19 +1074,9 @@ class DrawContext {
     if (tileMemory_ == TileMemoryMode::Never || !backend.tileMemoryAllowed(r.x0, r.y0, r.x1, r.y1))
       return false;
     if (tileMemory_ == TileMemoryMode::Always || clearsPending) return true;
-    const int64_t enough = 2 * int64_t(r.x1 - r.x0) * int64_t(r.y1 - r.y0);
-    int64_t covered = 0;
-    for (const SetupPart* part : pending_) {
-      const bool twice = part->bins.anyOf(tile, [&](uint32_t i) {
-        const setup::PixelRect& b = (*part)[i].setup.bounds;
-        const int64_t w = std::min(b.x1, r.x1) - std::max(b.x0, r.x0),
-                      h = std::min(b.y1, r.y1) - std::max(b.y0, r.y0);
-        if (w > 0 && h > 0) covered += w * h;
-        return covered >= enough;
-      });
-      if (twice) return true;
-    }
-    return false;
+    uint64_t covered = 0;
+    for (const SetupPart* part : pending_) covered += part->bins.coverage(tile);
+    return covered >= 2 * uint64_t(r.x1 - r.x0) * uint64_t(r.y1 - r.y0);
   }
 
   void drawLine(const float* const v[2]) {

@@ -1,5 +1,6 @@
 #include "pipeline/tile_bins.hpp"
 
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -16,12 +17,12 @@ std::vector<uint32_t> binOf(const TileBins& bins, uint32_t tile) {
 TEST(TileBins, KeepsEachTilesTrianglesInTheOrderAdded) {
   TileBins bins;
   bins.resize(6);
-  bins.add(4, 0);
-  bins.add(1, 0);
-  bins.add(4, 1);
-  bins.add(2, 2);
-  bins.add(1, 3);
-  bins.add(4, 3);
+  bins.add(4, 0, 1);
+  bins.add(1, 0, 1);
+  bins.add(4, 1, 1);
+  bins.add(2, 2, 1);
+  bins.add(1, 3, 1);
+  bins.add(4, 3, 1);
   EXPECT_EQ(binOf(bins, 4), (std::vector<uint32_t>{0, 1, 3}));
   EXPECT_EQ(binOf(bins, 1), (std::vector<uint32_t>{0, 3}));
   EXPECT_EQ(binOf(bins, 2), (std::vector<uint32_t>{2}));
@@ -36,34 +37,56 @@ TEST(TileBins, KeepsEachTilesTrianglesInTheOrderAdded) {
 TEST(TileBins, ClearEmptiesEveryBinForTheNextBatch) {
   TileBins bins;
   bins.resize(4);
-  bins.add(3, 7);
-  bins.add(0, 8);
+  bins.add(3, 7, 1);
+  bins.add(0, 8, 1);
   bins.clear();
   EXPECT_TRUE(bins.tiles().empty());
   for (uint32_t tile = 0; tile < 4; ++tile) EXPECT_TRUE(binOf(bins, tile).empty()) << tile;
   // Reused: the old lists leave nothing behind, and a larger size keeps the bins empty.
   bins.resize(8);
-  bins.add(3, 1);
-  bins.add(7, 2);
-  bins.add(3, 5);
+  bins.add(3, 1, 1);
+  bins.add(7, 2, 1);
+  bins.add(3, 5, 1);
   EXPECT_EQ(binOf(bins, 3), (std::vector<uint32_t>{1, 5}));
   EXPECT_EQ(binOf(bins, 7), (std::vector<uint32_t>{2}));
   EXPECT_TRUE(binOf(bins, 0).empty());
   EXPECT_EQ(bins.tiles(), (std::vector<uint32_t>{3, 7}));
 }
 
-TEST(TileBins, AnyOfStopsAtTheFirstMatch) {
+TEST(TileBins, AheadNamesEachTrianglesSuccessorBeforeItsTurn) {
   TileBins bins;
-  bins.resize(2);
-  for (uint32_t t = 0; t < 5; ++t) bins.add(1, t);
-  std::vector<uint32_t> asked;
-  EXPECT_TRUE(bins.anyOf(1, [&](uint32_t t) {
-    asked.push_back(t);
-    return t == 2;
-  }));
-  EXPECT_EQ(asked, (std::vector<uint32_t>{0, 1, 2}));
-  EXPECT_FALSE(bins.anyOf(1, [](uint32_t t) { return t > 4; }));
-  EXPECT_FALSE(bins.anyOf(0, [](uint32_t) { return true; }));
+  bins.resize(3);
+  for (uint32_t t : {4u, 6u, 9u}) bins.add(1, t, 1);
+  bins.add(2, 5, 1);
+  std::vector<std::pair<char, uint32_t>> calls;
+  bins.forEach(
+      1, [&](uint32_t t) { calls.emplace_back('f', t); }, [&](uint32_t t) { calls.emplace_back('a', t); });
+  EXPECT_EQ(calls,
+            (std::vector<std::pair<char, uint32_t>>{{'a', 6}, {'f', 4}, {'a', 9}, {'f', 6}, {'f', 9}}));
+  calls.clear();
+  bins.forEach(
+      0, [&](uint32_t t) { calls.emplace_back('f', t); }, [&](uint32_t t) { calls.emplace_back('a', t); });
+  EXPECT_TRUE(calls.empty());
+}
+
+TEST(TileBins, SumsEachTilesCoverageUntilCleared) {
+  TileBins bins;
+  bins.resize(4);
+  bins.add(2, 0, 4096);
+  bins.add(3, 0, 100);
+  bins.add(2, 1, 7);
+  EXPECT_EQ(bins.coverage(2), 4103u);
+  EXPECT_EQ(bins.coverage(3), 100u);
+  EXPECT_EQ(bins.coverage(0), 0u);
+  EXPECT_EQ(bins.coverage(9), 0u);  // beyond the tiles it has room for
+  bins.clear();
+  EXPECT_EQ(bins.coverage(2), 0u);
+  bins.add(2, 0, 5);
+  EXPECT_EQ(bins.coverage(2), 5u);
+  // A sum past 32 bits stays at its greatest value instead of wrapping to a small one.
+  bins.add(2, 1, 0xffffffffu);
+  bins.add(2, 2, 0xffffffffu);
+  EXPECT_EQ(bins.coverage(2), 0xffffffffu);
 }
 
 }  // namespace
