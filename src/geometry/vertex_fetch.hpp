@@ -2,6 +2,7 @@
 // to vec4 (input assembly, the first stage of the geometry pipeline).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -27,9 +28,10 @@ class VertexFetcher {
 
   // fetch for N vertices at once, lane i = vertices[i]; lanes from `count` on
   // repeat the last vertex (their results are not used). The same bits as
-  // fetch, lane by lane.
+  // fetch, lane by lane. Always inlined into the vertex-shading loop: when
+  // GCC stopped inlining it there, W4 took 1.05x the time at one thread.
   template <int N>
-  void fetchLanes(const uint32_t* vertices, int count, uint32_t instanceIndex, uint32_t firstInstance,
+  [[gnu::always_inline]] inline void fetchLanes(const uint32_t* vertices, int count, uint32_t instanceIndex, uint32_t firstInstance,
                   VertexInput<Float<N>>& out) const {
     for (auto& a : out.attributes) a = Vec4<Float<N>>(0.0f, 0.0f, 0.0f, 1.0f);
     for (int k = 0; k < attributeCount_; ++k) {
@@ -74,8 +76,10 @@ class VertexFetcher {
     uint32_t divisor;
     const std::byte* base;
   };
+  // count >= 1: the last lane given is vertices[count - 1]. (Inlined into a caller whose count the
+  // compiler cannot bound, count - 1 could be negative for all it knows: so the index says it is not.)
   static uint32_t vertexAt(const uint32_t* vertices, int count, int lane) {
-    return vertices[lane < count ? lane : count - 1];
+    return vertices[lane < count ? lane : std::max(count - 1, 0)];
   }
   // A per-vertex attribute of C floats into dst, the missing components (0, 0, 0, 1).
   template <int C, int N>

@@ -16,6 +16,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include <tessera/core/cache_line_allocator.hpp>
 #include <tessera/core/error.hpp>
 #include <tessera/pipeline/renderer.hpp>
 #include <tessera/simd/gather.hpp>
@@ -64,23 +65,36 @@ setup::PixelRect drawRect(const PipelineState& s, const Viewport& vp, int width,
   return r;
 }
 
-// A triangle set up and waiting for the threaded back end, with the values
-// that interpolation reads from elsewhere in the single-threaded path. Set up
-// on one thread and rasterized on another, so its bytes cross between the
-// cores' caches: what both read comes first, from the start of a cache line,
-// so that a triangle with few varyings takes few lines (three for W4's six).
-struct alignas(pipeline::kCacheLine) BinnedTriangle {
-  uint32_t primitiveId;
-  setup::TriangleSetup setup;
-  std::array<float, kMaxVaryings> flat;  // the flat varyings' values are set (interpolation reads no other)
+// How a part keeps a set-up triangle for the threaded back end: the first
+// bytes of its TriangleSetup, up to its last varying, then its primitive id
+// and, where the draw has flat varyings, the provoking vertex's values of all
+// its varyings (interpolation reads them from elsewhere in the
+// single-threaded path). Set up on one thread and rasterized on another, a
+// record's bytes cross between the cores' caches, so it takes as few whole
+// cache lines as the draw's varyings allow: three for W4's six, where a
+// whole TriangleSetup takes eight.
+struct BinnedLayout {
+  size_t setupBytes = 0;  // of the TriangleSetup
+  size_t flatBytes = 0;
+  BinnedLayout() = default;
+  BinnedLayout(int varyings, bool flat)
+      : setupBytes(offsetof(setup::TriangleSetup, varyings) + size_t(varyings) * sizeof(float[3])),
+        flatBytes(flat ? size_t(varyings) * sizeof(float) : 0) {}
+  size_t bytes() const { return setupBytes + sizeof(uint32_t) + flatBytes; }
+  size_t lines(size_t n) const { return (n + pipeline::kCacheLine - 1) / pipeline::kCacheLine; }
+  size_t stride() const { return lines(bytes()) * pipeline::kCacheLine; }
 };
 
-// The bytes of a BinnedTriangle that setup writes and the back end reads, with `varyings` varyings (the
-// flat ones' values aside).
-size_t binnedBytes(int varyings) {
-  return offsetof(BinnedTriangle, setup) + offsetof(setup::TriangleSetup, varyings) +
-         size_t(varyings) * sizeof(setup::TriangleSetup::varyings[0]);
+// Copies n cache lines, each by a fixed-size copy the compiler inlines (a call
+// per triangle to copy a size known only at run time cost more than the copy).
+void copyLines(std::byte* to, const std::byte* from, size_t n) {
+  for (size_t i = 0; i < n; ++i)
+    std::memcpy(to + i * pipeline::kCacheLine, from + i * pipeline::kCacheLine, pipeline::kCacheLine);
 }
+
+static_assert(sizeof(setup::TriangleSetup) % pipeline::kCacheLine == 0 &&
+                  alignof(setup::TriangleSetup) == pipeline::kCacheLine,
+              "a record's lines are copied whole to and from a TriangleSetup");
 
 bool isTriangleTopology(Topology t) {
   return t == Topology::TriangleList || t == Topology::TriangleStrip || t == Topology::TriangleFan;
@@ -105,44 +119,61 @@ struct TriangleGroup {
   uint32_t primitiveId[kGroupLanes];
 };
 
-// One part's set-up triangles, in order, and their bins: the part bins each
-// triangle as it sets it up. Grows and is kept; elements are reused rather
-// than value-initialised again. It grows one element at a time (the vector's
-// capacity still doubles): a larger step would value-initialise, and so make
-// resident, elements that no window fills (a BinnedTriangle is over 600
-// bytes).
+// One part's set-up triangles, in order (BinnedLayout records a whole number
+// of cache lines apart), and their bins: the part bins each triangle as it
+// sets it up. Grows and is kept: after the first frames no record is
+// allocated or cleared, and it grows a record at a time (the storage's
+// capacity still doubles), so that no memory that no window fills is made
+// resident.
 class alignas(pipeline::kCacheLine) SetupPart {
  public:
-  BinnedTriangle& next() {
-    // The element a few triangles on was last read by the back end, maybe on the other core.
-    if (size_ + kWriteAhead < items_.size()) pipeline::prefetchForWrite(&items_[size_ + kWriteAhead], bytes_);
-    if (size_ == items_.size()) items_.emplace_back();
-    return items_[size_];
-  }
-  // Room for n triangles before the first is set up, so that the vector does not grow by copying (the
-  // copies' old storage would stay resident); it stays untouched until used.
-  void reserve(size_t n) { items_.reserve(n); }
-  // Keeps the triangle next() gave, as triangle size() - 1.
-  void commit() { ++size_; }
-  // Empties the part for triangles of which setup writes the first `bytes` (binnedBytes).
-  void clear(size_t bytes) {
+  // Empties the part for records of `layout`.
+  void clear(const BinnedLayout& layout) {
     size_ = 0;
-    bytes_ = bytes;
+    layout_ = layout;
+    stride_ = layout.stride();
     bins.clear();
   }
+  // Room for n triangles before the first is set up, so that the storage does not grow by copying (the
+  // copies' old storage would stay resident); it stays untouched until used.
+  void reserve(size_t n) { bytes_.reserve(n * stride_); }
+  // Keeps triangle t, its primitive id and the provoking vertex's varyings `flat` (read only where the
+  // draw has flat varyings) as triangle size(); returns its number.
+  uint32_t add(const setup::TriangleSetup& t, uint32_t primitiveId, const float* flat) {
+    const size_t at = size_ * stride_;
+    // The record a few triangles on was last read by the back end, maybe on the other core.
+    if (at + (kWriteAhead + 1) * stride_ <= bytes_.size())
+      pipeline::prefetchForWrite(bytes_.data() + at + kWriteAhead * stride_, layout_.bytes());
+    if (bytes_.size() < at + stride_) bytes_.resize(at + stride_);
+    std::byte* record = bytes_.data() + at;
+    copyLines(record, reinterpret_cast<const std::byte*>(&t), layout_.lines(layout_.setupBytes));
+    std::memcpy(record + layout_.setupBytes, &primitiveId, sizeof primitiveId);
+    if (layout_.flatBytes)
+      std::memcpy(record + layout_.setupBytes + sizeof primitiveId, flat, layout_.flatBytes);
+    return uint32_t(size_++);
+  }
+  // Triangle i: its TriangleSetup (the varyings past the draw's are left undefined), primitive id and,
+  // where the draw has flat varyings, the provoking vertex's varyings into flat[0 ..].
+  void load(size_t i, setup::TriangleSetup& t, uint32_t& primitiveId, float* flat) const {
+    const std::byte* record = bytes_.data() + i * stride_;
+    copyLines(reinterpret_cast<std::byte*>(&t), record, layout_.lines(layout_.setupBytes));
+    std::memcpy(&primitiveId, record + layout_.setupBytes, sizeof primitiveId);
+    if (layout_.flatBytes)
+      std::memcpy(flat, record + layout_.setupBytes + sizeof primitiveId, layout_.flatBytes);
+  }
   size_t size() const { return size_; }
-  const BinnedTriangle& operator[](size_t i) const { return items_[i]; }
-  // Asks for the bytes of triangle i that the back end reads, set up maybe on the other core.
-  void prefetch(size_t i) const { pipeline::prefetchForRead(&items_[i], bytes_); }
+  // Asks for the record of triangle i, set up maybe on the other core.
+  void prefetch(size_t i) const { pipeline::prefetchForRead(bytes_.data() + i * stride_, layout_.bytes()); }
 
   pipeline::TileBins bins;  // of triangles 0 .. size() - 1
 
  private:
-  static constexpr size_t kWriteAhead =
-      8;  // triangles: W4 at two threads took 0.95x the time of none (4 alike)
-  std::vector<BinnedTriangle> items_;
+  // Triangles: W4 at two threads took 0.95x the time of none (4 alike).
+  static constexpr size_t kWriteAhead = 8;
+  std::vector<std::byte, CacheLineAllocator<std::byte>> bytes_;
+  BinnedLayout layout_;
+  size_t stride_ = 0;
   size_t size_ = 0;
-  size_t bytes_ = sizeof(BinnedTriangle);
 };
 
 // Storage that outlives a draw, so that consecutive draws reuse it instead of
@@ -156,7 +187,7 @@ struct DrawScratch {
   std::vector<PendingTriangle> pending;
   std::vector<uint32_t> busyTiles;  // the tiles of a batch with triangles in their bins
   std::vector<uint8_t> tileBusy;    // per tile: whether busyTiles has it (all 0 between batches)
-  std::vector<SetupPart> parts;     // kSetupParts
+  std::vector<SetupPart> parts;     // two sets of kSetupParts: a window's, and the batch's before it
   SetupPart serial;  // the batch of the calling thread's set-up (binned, without parallel set-up)
 };
 
@@ -615,7 +646,7 @@ class DrawContext {
   SetupPart* serialPart() {
     SetupPart& part = scratch_.serial;
     if (pending_.empty() || pending_.back() != &part) {
-      part.clear(binnedBytes(layout_.varyingCount));
+      part.clear(binnedLayout());
       part.bins.resize(size_t(tilesX_) * size_t(tilesY_));
       pending_.push_back(&part);
     }
@@ -679,11 +710,7 @@ class DrawContext {
       ++sink.stats.primitivesCulledArea;
       return;
     }
-    // Binned triangles are set up in place (a TriangleSetup is half a
-    // kilobyte with its varyings); a slot is kept only on success.
-    setup::TriangleSetup local;
-    BinnedTriangle* b = sink.part ? &sink.part->next() : nullptr;
-    setup::TriangleSetup& t = b ? b->setup : local;
+    setup::TriangleSetup t;
     const setup::SetupResult result =
         snapped ? (setup::completeSetup(setup_, v, *snapped, t), setup::SetupResult::Ok)
                 : setup::setupTriangle(setup_, v, t);
@@ -693,16 +720,15 @@ class DrawContext {
       case setup::SetupResult::Ok: break;
     }
     ++sink.stats.primitivesRasterized;
-    if (!b) {
+    if (!sink.part) {
       raster::rasterizeTriangle(t, interp_, rect_, backend_);
       return;
     }
-    for (int j = 0; j < varyingGroups_.flatCount; ++j)
-      b->flat[varyingGroups_.flat[j]] = flat[varyingGroups_.flat[j]];
-    b->primitiveId = primitiveId;
-    sink.part->commit();
-    binTriangle(t, uint32_t(sink.part->size() - 1), sink.part->bins);
+    binTriangle(t, sink.part->add(t, primitiveId, flat), sink.part->bins);
   }
+
+  // The records of this draw's set-up triangles.
+  BinnedLayout binnedLayout() const { return {layout_.varyingCount, varyingGroups_.flatCount > 0}; }
 
   // Adds triangle `index` of a part to the bins of the tiles it may cover,
   // skipping the tiles of its bounding box that lie outside one of its edges:
@@ -784,11 +810,14 @@ class DrawContext {
   // pool), each binning its own as it sets them up, and makes them the batch
   // that waits for the back end. fill(first, count, group) puts triangles
   // first .. first + count - 1 of the n into lanes 0 .. count - 1 of group.
+  // The batch that waits renders in the same parallel loop, first: the parts
+  // go to the other set, and a thread that finds no tile left sets up a part
+  // instead of waiting for the last tiles.
   template <class Fill> void setUpTriangles(size_t n, Fill&& fill) {
-    // The waiting batch may be in the parts: render it before they are reused.
-    renderPending();
     const uint32_t parts = kSetupParts;
-    if (scratch_.parts.size() < parts) scratch_.parts.resize(parts);
+    if (scratch_.parts.size() < 2 * parts) scratch_.parts.resize(2 * parts);
+    SetupPart* const set = &scratch_.parts[partSet_ * parts];
+    partSet_ ^= 1;
     std::vector<PerThread<PipelineStats>> partStats(parts);
     // Whole groups per part, so that only the window's last group is short.
     const size_t groups = (n + kGroupLanes - 1) / kGroupLanes;
@@ -800,8 +829,8 @@ class DrawContext {
     // draws of more than 2^31 floats of vertices.
     const bool offsetsFit = scratch_.shaded.size() <= size_t(INT32_MAX);
     auto setUpPart = [&](uint32_t part, int) {
-      SetupPart& out = scratch_.parts[part];
-      out.clear(binnedBytes(layout_.varyingCount));
+      SetupPart& out = set[part];
+      out.clear(binnedLayout());
       out.bins.resize(tiles);
       const size_t begin = std::min(n, part * per), end = std::min(n, (part + 1) * per);
       out.reserve(end - begin);  // a triangle per triangle, more only where clipping cuts one into several
@@ -836,14 +865,10 @@ class DrawContext {
         }
       }
     };
-    if (vertexPool_) {
-      vertexPool_->parallelFor(parts, setUpPart);
-    } else {
-      for (uint32_t part = 0; part < parts; ++part) setUpPart(part, 0);
-    }
+    renderPending(parts, setUpPart);
     for (uint32_t part = 0; part < parts; ++part) {
       stats_ += partStats[part].value;
-      if (scratch_.parts[part].size()) pending_.push_back(&scratch_.parts[part]);
+      if (set[part].size()) pending_.push_back(&set[part]);
     }
   }
 
@@ -965,8 +990,15 @@ class DrawContext {
 
   // Renders the batch that waits (pending_, binned by its parts): its tiles,
   // in parallel when there is a pool, each with its worker's back end,
-  // counters and hierarchical-Z bounds.
+  // counters and hierarchical-Z bounds. In the same loop, after the tiles,
+  // also(i, worker) for i in [0, alsoCount): work that neither reads nor
+  // writes the batch or its targets.
   void renderPending() {
+    renderPending(0, [](uint32_t, int) {});
+  }
+  template <class Also> void renderPending(uint32_t alsoCount, Also&& also) {
+    // Binned draws only: their pool_ also shades and sets up (vertexPool_).
+    pipeline::ThreadPool* const pool = pool_;
     // The tiles with triangles, each once: only they become items (a batch of small triangles meets few).
     const size_t tileCount = size_t(tilesX_) * size_t(tilesY_);
     std::vector<uint32_t>& busy = scratch_.busyTiles;
@@ -979,8 +1011,17 @@ class DrawContext {
       }
     }
     for (const uint32_t tile : busy) listed[tile] = 0;
-    if (busy.empty()) return;
-    const int workers = pool_ ? pool_->threadCount() : 1;
+    if (busy.empty()) {
+      // Nothing to draw (its triangles binned to no tile): the batch is done, and its parts may be reused.
+      pending_.clear();
+      if (pool) {
+        pool->parallelFor(alsoCount, also);
+      } else {
+        for (uint32_t i = 0; i < alsoCount; ++i) also(i, 0);
+      }
+      return;
+    }
+    const int workers = pool ? pool->threadCount() : 1;
     std::vector<PerThread<PipelineStats>> workerStats(static_cast<size_t>(workers));
     std::vector<output::FragmentBackend> backends;
     backends.reserve(size_t(workers));
@@ -1031,30 +1072,38 @@ class DrawContext {
         }
       }
       raster::InterpolationInfo info = interp_;
+      setup::TriangleSetup t;
+      std::array<float, kMaxVaryings> flat;
+      info.flat = flat.data();
       for (const SetupPart* part : pending_) {
         part->bins.forEach(
             tile,
             [&](uint32_t i) {
-              const BinnedTriangle& b = (*part)[i];
-              info.flat = b.flat.data();
-              info.primitiveId = b.primitiveId;
+              part->load(i, t, info.primitiveId, flat.data());
               if (backend.samples() > 1) {
                 // Multisampling runs the reference rasterizer's per-sample coverage, tile by tile.
-                raster::rasterizeTriangle(b.setup, info, clip, backend);
+                raster::rasterizeTriangle(t, info, clip, backend);
               } else {
-                raster::rasterizeTriangleBlocks(b.setup, info, clip, backend,
-                                                fb_.depthStencil ? &bounds : nullptr, laneWidth_,
-                                                scratch_.raster[size_t(worker)], stats);
+                raster::rasterizeTriangleBlocks(t, info, clip, backend, fb_.depthStencil ? &bounds : nullptr,
+                                                laneWidth_, scratch_.raster[size_t(worker)], stats);
               }
             },
             [part](uint32_t next) { part->prefetch(next); });
       }
       if (local) backend.endTileMemory();
     };
-    if (pool_) {
-      pool_->parallelFor(uint32_t(busy.size()), [&](uint32_t i, int worker) { renderTile(busy[i], worker); });
+    const uint32_t tiles = uint32_t(busy.size());
+    auto item = [&](uint32_t i, int worker) {
+      if (i < tiles) {
+        renderTile(busy[i], worker);
+      } else {
+        also(i - tiles, worker);
+      }
+    };
+    if (pool) {
+      pool->parallelFor(tiles + alsoCount, item);
     } else {
-      for (const uint32_t tile : busy) renderTile(tile, 0);
+      for (uint32_t i = 0; i < tiles + alsoCount; ++i) item(i, 0);
     }
     for (const PerThread<PipelineStats>& s : workerStats) stats_ += s.value;
     pending_.clear();
@@ -1148,6 +1197,7 @@ class DrawContext {
   pipeline::ThreadPool* pool_ = nullptr;   // set when the tiles render in parallel
   int tilesX_ = 0, tilesY_ = 0;            // screen tiles, kTileSize square (binned draws)
   std::vector<const SetupPart*> pending_;  // the batch the back end renders next, in submission order
+  uint32_t partSet_ = 0;                   // the set of scratch_.parts the next window sets up into
   bool parallelSetup_ = false;             // triangles go through setUpPending
 };
 

@@ -32,7 +32,9 @@ struct PixelRect {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
 };
 
-struct TriangleSetup {
+// Whole cache lines (alignas): the parallel back end copies a triangle's
+// first lines, up to its last varying, a line at a time (pipeline/renderer.cpp).
+struct alignas(64) TriangleSetup {
   int64_t x[3], y[3];  // fixed-point image coordinates, reordered so that area2 > 0
   int64_t area2;       // twice the signed area, in fixed-point units squared
   bool topLeft[3];     // edge i is a top or left edge
