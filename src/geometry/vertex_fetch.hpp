@@ -31,8 +31,8 @@ class VertexFetcher {
   // fetch, lane by lane. Always inlined into the vertex-shading loop: when
   // GCC stopped inlining it there, W4 took 1.05x the time at one thread.
   template <int N>
-  [[gnu::always_inline]] inline void fetchLanes(const uint32_t* vertices, int count, uint32_t instanceIndex, uint32_t firstInstance,
-                  VertexInput<Float<N>>& out) const {
+  [[gnu::always_inline]] inline void fetchLanes(const uint32_t* vertices, int count, uint32_t instanceIndex,
+                                                uint32_t firstInstance, VertexInput<Float<N>>& out) const {
     for (auto& a : out.attributes) a = Vec4<Float<N>>(0.0f, 0.0f, 0.0f, 1.0f);
     for (int k = 0; k < attributeCount_; ++k) {
       const Attribute& a = attributes_[k];
