@@ -81,7 +81,7 @@ struct BinnedLayout {
       : setupBytes(offsetof(setup::TriangleSetup, varyings) + size_t(varyings) * sizeof(float[3])),
         flatBytes(flat ? size_t(varyings) * sizeof(float) : 0) {}
   size_t bytes() const { return setupBytes + sizeof(uint32_t) + flatBytes; }
-  size_t lines(size_t n) const { return (n + pipeline::kCacheLine - 1) / pipeline::kCacheLine; }
+  static size_t lines(size_t n) { return (n + pipeline::kCacheLine - 1) / pipeline::kCacheLine; }
   size_t stride() const { return lines(bytes()) * pipeline::kCacheLine; }
 };
 
@@ -90,6 +90,16 @@ struct BinnedLayout {
 void copyLines(std::byte* to, const std::byte* from, size_t n) {
   for (size_t i = 0; i < n; ++i)
     std::memcpy(to + i * pipeline::kCacheLine, from + i * pipeline::kCacheLine, pipeline::kCacheLine);
+}
+
+// fn(i, worker) for every i in [0, n): on the pool where there is one, else in order on the calling
+// thread (worker 0).
+template <class Fn> void forEachItem(pipeline::ThreadPool* pool, uint32_t n, Fn&& fn) {
+  if (pool) {
+    pool->parallelFor(n, fn);
+  } else {
+    for (uint32_t i = 0; i < n; ++i) fn(i, 0);
+  }
 }
 
 static_assert(sizeof(setup::TriangleSetup) % pipeline::kCacheLine == 0 &&
@@ -168,7 +178,7 @@ class alignas(pipeline::kCacheLine) SetupPart {
   pipeline::TileBins bins;  // of triangles 0 .. size() - 1
 
  private:
-  // Triangles: W4 at two threads took 0.95x the time of none (4 alike).
+  // Triangles: without it W4 took 1.11x the time at two threads (16 and 32 no less than 8).
   static constexpr size_t kWriteAhead = 8;
   std::vector<std::byte, CacheLineAllocator<std::byte>> bytes_;
   BinnedLayout layout_;
@@ -467,11 +477,7 @@ class DrawContext {
       });
     };
     const uint32_t chunks = (count + kIndexChunk - 1) / kIndexChunk;
-    if (vertexPool_) {
-      vertexPool_->parallelFor(chunks, markChunk);
-    } else {
-      for (uint32_t chunk = 0; chunk < chunks; ++chunk) markChunk(chunk, 0);
-    }
+    forEachItem(vertexPool_, chunks, markChunk);
   }
 
   // Shades every slot marked kNeeded, in chunks spread over the threads, 8
@@ -510,11 +516,7 @@ class DrawContext {
       for (uint32_t slot = chunk * kVertexChunk; slot < end; ++slot) count += scratch_.state[slot] == kShaded;
       shadedPerChunk[chunk] = count;
     };
-    if (vertexPool_) {
-      vertexPool_->parallelFor(chunks, shadeChunk);
-    } else {
-      for (uint32_t chunk = 0; chunk < chunks; ++chunk) shadeChunk(chunk, 0);
-    }
+    forEachItem(vertexPool_, chunks, shadeChunk);
     for (const uint64_t n : shadedPerChunk) stats_.verticesShaded += n;
   }
 
@@ -996,9 +998,8 @@ class DrawContext {
   void renderPending() {
     renderPending(0, [](uint32_t, int) {});
   }
+  // (Binned draws only: their pool_ also shades and sets up, as vertexPool_.)
   template <class Also> void renderPending(uint32_t alsoCount, Also&& also) {
-    // Binned draws only: their pool_ also shades and sets up (vertexPool_).
-    pipeline::ThreadPool* const pool = pool_;
     // The tiles with triangles, each once: only they become items (a batch of small triangles meets few).
     const size_t tileCount = size_t(tilesX_) * size_t(tilesY_);
     std::vector<uint32_t>& busy = scratch_.busyTiles;
@@ -1014,14 +1015,10 @@ class DrawContext {
     if (busy.empty()) {
       // Nothing to draw (its triangles binned to no tile): the batch is done, and its parts may be reused.
       pending_.clear();
-      if (pool) {
-        pool->parallelFor(alsoCount, also);
-      } else {
-        for (uint32_t i = 0; i < alsoCount; ++i) also(i, 0);
-      }
+      forEachItem(pool_, alsoCount, also);
       return;
     }
-    const int workers = pool ? pool->threadCount() : 1;
+    const int workers = pool_ ? pool_->threadCount() : 1;
     std::vector<PerThread<PipelineStats>> workerStats(static_cast<size_t>(workers));
     std::vector<output::FragmentBackend> backends;
     backends.reserve(size_t(workers));
@@ -1100,11 +1097,7 @@ class DrawContext {
         also(i - tiles, worker);
       }
     };
-    if (pool) {
-      pool->parallelFor(tiles + alsoCount, item);
-    } else {
-      for (uint32_t i = 0; i < tiles + alsoCount; ++i) item(i, 0);
-    }
+    forEachItem(pool_, tiles + alsoCount, item);
     for (const PerThread<PipelineStats>& s : workerStats) stats_ += s.value;
     pending_.clear();
   }

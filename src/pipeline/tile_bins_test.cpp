@@ -53,20 +53,22 @@ TEST(TileBins, ClearEmptiesEveryBinForTheNextBatch) {
   EXPECT_EQ(bins.tiles(), (std::vector<uint32_t>{3, 7}));
 }
 
+// forEach with `ahead` on one tile, as ('f', triangle) and ('a', next triangle) in call order.
+std::vector<std::pair<char, uint32_t>> callsOf(const TileBins& bins, uint32_t tile) {
+  std::vector<std::pair<char, uint32_t>> calls;
+  bins.forEach(
+      tile, [&](uint32_t t) { calls.emplace_back('f', t); }, [&](uint32_t t) { calls.emplace_back('a', t); });
+  return calls;
+}
+
 TEST(TileBins, AheadNamesEachTrianglesSuccessorBeforeItsTurn) {
   TileBins bins;
   bins.resize(3);
   for (uint32_t t : {4u, 6u, 9u}) bins.add(1, t, 1);
   bins.add(2, 5, 1);
-  std::vector<std::pair<char, uint32_t>> calls;
-  bins.forEach(
-      1, [&](uint32_t t) { calls.emplace_back('f', t); }, [&](uint32_t t) { calls.emplace_back('a', t); });
-  EXPECT_EQ(calls,
+  EXPECT_EQ(callsOf(bins, 1),
             (std::vector<std::pair<char, uint32_t>>{{'a', 6}, {'f', 4}, {'a', 9}, {'f', 6}, {'f', 9}}));
-  calls.clear();
-  bins.forEach(
-      0, [&](uint32_t t) { calls.emplace_back('f', t); }, [&](uint32_t t) { calls.emplace_back('a', t); });
-  EXPECT_TRUE(calls.empty());
+  EXPECT_TRUE(callsOf(bins, 0).empty());
 }
 
 TEST(TileBins, SumsEachTilesCoverageUntilCleared) {
